@@ -15,7 +15,7 @@ double now_s() {
 
 }  // namespace
 
-LockStepClock::LockStepClock(const scene::Scene& scene, const transport::ProcessOptions& options)
+LockStepClock::LockStepClock(const scene::RunScene& scene, const process::ProcessOptions& options)
     : scene_(scene),
       options_(options),
       stall_timeout_(options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout),

@@ -8,9 +8,9 @@
 
 #include "failure_log.hpp"
 #include "liveness.hpp"
-#include "scene/scene.hpp"
+#include "run/process_options.hpp"
+#include "run/run_scene.hpp"
 #include "transport/endpoint.hpp"
-#include "transport/process_options.hpp"
 
 namespace porefrac::coupler {
 
@@ -21,7 +21,7 @@ struct PeerFailure : std::runtime_error {
 
 class LockStepClock {
  public:
-  LockStepClock(const scene::Scene& scene, const transport::ProcessOptions& options);
+  LockStepClock(const scene::RunScene& scene, const process::ProcessOptions& options);
   // Runs the whole scene; returns the exit status and writes summary.json.
   int run();
 
@@ -34,8 +34,8 @@ class LockStepClock {
   void report_progress(std::int64_t n, bool force);
   void write_summary(const std::string& status, const std::string& error) const;
 
-  const scene::Scene& scene_;
-  transport::ProcessOptions options_;
+  const scene::RunScene& scene_;
+  process::ProcessOptions options_;
   double stall_timeout_;
   transport::Endpoint ep_;
   FailureLog failures_;

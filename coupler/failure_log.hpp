@@ -1,8 +1,8 @@
 #pragma once
 // failures.h5: one row per bond-breaking event, time axis first. Created at the start of
 // every run (empty when nothing breaks) so the channel and the file always exist.
-#include "io/h5_series.hpp"
 #include "porefrac/failure_t.hpp"
+#include "run/h5_series.hpp"
 
 namespace porefrac::coupler {
 

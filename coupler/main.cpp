@@ -1,16 +1,17 @@
 // porefrac_coupler: the lock-step clock and failure-event log of a run.
-// With --check it only validates the scene and prints the processes it needs, one line each:
-// role and the executable the scene names for it.
+// It reads only the shared part of the scene ([run], [domain]); each solver checks its own
+// table. With --check it validates that part and prints the processes the scene needs, one line
+// each: role and the executable the scene names for it.
 #include <iostream>
 
 #include "clock.hpp"
 
 int main(int argc, char** argv) {
   using namespace porefrac;
-  const auto options = transport::parse_process_options(argc, argv, "porefrac_coupler");
-  scene::Scene scene;
+  const auto options = process::parse_process_options(argc, argv, "porefrac_coupler");
+  scene::RunScene scene;
   try {
-    scene = scene::load_scene(options.scene);
+    scene = scene::load_run_scene(options.scene);
   } catch (const scene::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -18,10 +19,11 @@ int main(int argc, char** argv) {
   if (options.check_only) {
     for (const auto& role : scene.roles())
       std::cout << role << " "
-                << (role == "solid" ? scene.run.solid_solver : scene.run.fluid_solver) << "\n";
+                << (role == scene::kSolidRole ? scene.run.solid_solver : scene.run.fluid_solver)
+                << "\n";
     return 0;
   }
-  transport::die_with_parent();
+  process::die_with_parent();
   try {
     coupler::LockStepClock clock(scene, options);
     return clock.run();

@@ -6,6 +6,8 @@ add_library(porefrac_dem_lib
   messages_out.cpp
   particle_writer.cpp
   solid_run.cpp
+  scene/solid_spec.cpp
+  scene/solid_scene.cpp
   shapes/polyhedron.cpp
   shapes/mass_properties.cpp
   contact/geometry.cpp
@@ -19,7 +21,7 @@ add_library(porefrac_dem_lib
   effects/particle_contact.cpp
   effects/cohesion.cpp)
 target_include_directories(porefrac_dem_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(porefrac_dem_lib PUBLIC porefrac_scene porefrac_transport porefrac_io
+target_link_libraries(porefrac_dem_lib PUBLIC porefrac_transport porefrac_run
                       Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 add_executable(porefrac_dem main.cpp)

@@ -9,9 +9,12 @@ std::vector<double> row(const Vec3& v) {
 
 }  // namespace
 
-porefrac::shapes_t make_shapes(std::int64_t run_id, const Bodies& b) {
+porefrac::shapes_t make_shapes(std::int64_t run_id, const Bodies& b, std::int8_t exchange,
+                               double speed_scale) {
   porefrac::shapes_t s;
   s.run_id = run_id;
+  s.exchange = exchange;
+  s.speed_scale = speed_scale;
   s.n = static_cast<std::int32_t>(b.size());
   s.id = b.id;
   s.radius = b.radius;

@@ -11,7 +11,9 @@
 
 namespace porefrac::dem {
 
-porefrac::shapes_t make_shapes(std::int64_t run_id, const Bodies& b);
+// exchange: shapes_t::LOADS | shapes_t::BONDS as the solid will use them; speed_scale in m/s.
+porefrac::shapes_t make_shapes(std::int64_t run_id, const Bodies& b, std::int8_t exchange,
+                               double speed_scale);
 porefrac::bonds_t make_bonds(std::int64_t run_id, const Bodies& b, const Bonds& bonds);
 porefrac::kinematics_t make_kinematics(std::int64_t run_id, std::int64_t step, const Bodies& b,
                                        const std::vector<std::int32_t>& broken);

@@ -18,7 +18,7 @@ namespace {
 constexpr double kDefaultOverlapFraction = 0.01;
 constexpr double kDefaultSkinFraction = 0.1;
 
-void check_inside(const scene::Scene& s, const Model& m) {
+void check_inside(const SolidScene& s, const Model& m) {
   const Bodies& b = m.bodies;
   WorldShapes w;
   w.update(b);
@@ -35,12 +35,12 @@ void check_inside(const scene::Scene& s, const Model& m) {
   }
 }
 
-void check_overlaps(const scene::Scene& s, const Model& m) {
+void check_overlaps(const SolidScene& s, const Model& m) {
   const Bodies& b = m.bodies;
   double rmin = 1e300;
   for (double r : b.radius) rmin = std::min(rmin, r);
-  const double tol = s.solid->max_initial_overlap >= 0.0 ? s.solid->max_initial_overlap
-                                                         : kDefaultOverlapFraction * rmin;
+  const double tol = s.solid.max_initial_overlap >= 0.0 ? s.solid.max_initial_overlap
+                                                        : kDefaultOverlapFraction * rmin;
   WorldShapes w;
   w.update(b);
   NeighborList list(0.0);
@@ -59,8 +59,8 @@ void check_overlaps(const scene::Scene& s, const Model& m) {
   }
 }
 
-void assign_thresholds(const scene::Scene& s, Model& m) {
-  const auto& spec = s.solid->bonds;
+void assign_thresholds(const SolidScene& s, Model& m) {
+  const auto& spec = s.solid.bonds;
   Bonds& bonds = m.bonds;
   double shape = spec.weibull_shape;
   if (spec.heterogeneity > 0.0) {
@@ -91,7 +91,7 @@ void assign_thresholds(const scene::Scene& s, Model& m) {
   m.log.push_back(os.str());
 }
 
-std::vector<Wall> scene_walls(const scene::SolidSpec& solid, const Vec3& size) {
+std::vector<Wall> scene_walls(const SolidSpec& solid, const Vec3& size) {
   const std::vector<Wall> all = box_walls(size);
   const char* names[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
   std::vector<Wall> out;
@@ -100,14 +100,14 @@ std::vector<Wall> scene_walls(const scene::SolidSpec& solid, const Vec3& size) {
   return out;
 }
 
-void make_effects(const scene::Scene& s, Model& m) {
-  const auto& solid = *s.solid;
+void make_effects(const SolidScene& s, Model& m) {
+  const auto& solid = s.solid;
   const Vec3 g(s.domain.gravity.data());
   auto& out = m.effects;
   // Fixed order so that force sums are the same whatever order the scene lists them in.
   if (solid.effects.count("gravity")) out.push_back(std::make_unique<GravityEffect>(g));
   if (solid.effects.count("buoyancy"))
-    out.push_back(std::make_unique<BuoyancyEffect>(g, s.fluid->density));
+    out.push_back(std::make_unique<BuoyancyEffect>(g, s.fluid_properties->density));
   if (solid.effects.count("hydrodynamics"))
     out.push_back(std::make_unique<HydrodynamicEffect>(m.hydro));
   if (solid.effects.count("global_damping"))
@@ -134,16 +134,16 @@ void make_effects(const scene::Scene& s, Model& m) {
 
 }  // namespace
 
-void scene_fail(const scene::Scene& s, const std::string& key, const std::string& what) {
+void scene_fail(const SolidScene& s, const std::string& key, const std::string& what) {
   throw scene::SceneError(s.file + ": key '" + key + "': " + what);
 }
 
-std::unique_ptr<Model> build_model(const scene::Scene& s) {
+std::unique_ptr<Model> build_model(const SolidScene& s) {
   auto m = std::make_unique<Model>();
   add_scene_bodies(s, m->bodies, m->keys);
   check_inside(s, *m);
   check_overlaps(s, *m);
-  const auto& solid = *s.solid;
+  const auto& solid = s.solid;
   if (solid.effects.count("cohesion")) {
     m->bonds = find_bonds(m->bodies, solid.bonds.max_gap);
     assign_thresholds(s, *m);

@@ -7,7 +7,7 @@
 
 #include "bonds/bonds.hpp"
 #include "effects/effect.hpp"
-#include "scene/scene.hpp"
+#include "scene/solid_scene.hpp"
 
 namespace porefrac::dem {
 
@@ -24,14 +24,14 @@ struct Model {
 
 // Bodies of the scene's particle tables (spheres, prisms, boxes, prism grids), in that order.
 // Throws scene::SceneError naming the file and key of a bad particle.
-void add_scene_bodies(const scene::Scene& scene, Bodies& bodies, std::vector<std::string>& keys);
+void add_scene_bodies(const SolidScene& scene, Bodies& bodies, std::vector<std::string>& keys);
 
 // Builds and validates the whole model; throws scene::SceneError (exit 2) naming the file and
 // key for degenerate or non-convex particles, overlaps beyond the tolerance, particles outside
 // the box, bad heterogeneity, or a substep above the stability estimate.
-std::unique_ptr<Model> build_model(const scene::Scene& scene);
+std::unique_ptr<Model> build_model(const SolidScene& scene);
 
-[[noreturn]] void scene_fail(const scene::Scene& scene, const std::string& key,
+[[noreturn]] void scene_fail(const SolidScene& scene, const std::string& key,
                              const std::string& what);
 
 }  // namespace porefrac::dem

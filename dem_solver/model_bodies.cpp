@@ -6,7 +6,7 @@
 namespace porefrac::dem {
 namespace {
 
-using scene::ParticleCommon;
+using dem::ParticleCommon;
 
 std::uint8_t fixed_mask(const std::set<std::string>& fixed) {
   std::uint8_t m = 0;
@@ -23,7 +23,7 @@ Vec3 vec(const scene::Vec3& v) {
 }
 
 // Adds a spheropolyhedron whose core has the given world vertices and faces.
-void add_core(const scene::Scene& s, Bodies& b, std::vector<std::string>& keys,
+void add_core(const SolidScene& s, Bodies& b, std::vector<std::string>& keys,
               const std::string& key, Polyhedron core, const ParticleCommon& p,
               std::uint8_t extra_fix) {
   try {
@@ -38,8 +38,8 @@ void add_core(const scene::Scene& s, Bodies& b, std::vector<std::string>& keys,
 }
 
 // The core of a prism tile: the triangle eroded by R in the plane and in thickness.
-Polyhedron prism_core(const scene::Scene& s, const std::string& key, std::vector<Vec2> tri,
-                      double z0, double thickness, double r) {
+Polyhedron prism_core(const SolidScene& s, const std::string& key, std::vector<Vec2> tri, double z0,
+                      double thickness, double r) {
   const Vec2 e0 = tri[1] - tri[0], e1 = tri[2] - tri[0];
   if (e0.x() * e1.y() - e0.y() * e1.x() < 0.0) std::swap(tri[1], tri[2]);
   if (thickness <= 2.0 * r) scene_fail(s, key, "thickness must exceed twice the radius");
@@ -54,8 +54,8 @@ Polyhedron prism_core(const scene::Scene& s, const std::string& key, std::vector
 
 }  // namespace
 
-void add_scene_bodies(const scene::Scene& s, Bodies& b, std::vector<std::string>& keys) {
-  const auto& solid = *s.solid;
+void add_scene_bodies(const SolidScene& s, Bodies& b, std::vector<std::string>& keys) {
+  const auto& solid = s.solid;
   for (std::size_t k = 0; k < solid.spheres.size(); ++k) {
     const auto& sp = solid.spheres[k];
     b.add_sphere(static_cast<int>(b.size()), sp.radius, sp.density, vec(sp.position),

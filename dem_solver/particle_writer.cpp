@@ -1,6 +1,6 @@
 #include "particle_writer.hpp"
 
-#include "io/xdmf.hpp"
+#include "run/xdmf.hpp"
 
 namespace porefrac::dem {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "body.hpp"
-#include "io/h5_series.hpp"
+#include "run/h5_series.hpp"
 
 namespace porefrac::dem {
 

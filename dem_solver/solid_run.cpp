@@ -18,8 +18,8 @@ using transport::channel::kKinematics;
 
 void read_hydro(const porefrac::hydro_t& h, const Bodies& b, HydroLoads& out) {
   if (h.n != static_cast<std::int32_t>(b.size()))
-    throw transport::RunAborted("HYDRO message has " + std::to_string(h.n) +
-                                " particles, expected " + std::to_string(b.size()));
+    throw process::RunAborted("HYDRO message has " + std::to_string(h.n) + " particles, expected " +
+                              std::to_string(b.size()));
   for (std::size_t i = 0; i < b.size(); ++i) {
     out.force[i] = Vec3(h.force[i].data());
     out.torque[i] = Vec3(h.torque[i].data());
@@ -62,8 +62,8 @@ void advance(Model& model, double t, double dt, int substeps) {
   }
 }
 
-int run_solid(const scene::Scene& scene, Model& model, const transport::ProcessOptions& options) {
-  const auto& solid = *scene.solid;
+int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptions& options) {
+  const auto& solid = scene.solid;
   omp_set_num_threads(std::max(1, options.threads));
   Bodies& bodies = model.bodies;
   std::vector<std::string> names;
@@ -75,14 +75,17 @@ int run_solid(const scene::Scene& scene, Model& model, const transport::ProcessO
       {options.lcm_url, options.run_id, "solid", options.fault_drop, scene.run.seed * 2 + 1});
   const double stall = options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout;
   transport::SolverSession session(ep, "solid", stall);
-  const bool coupled = solid.effects.count("hydrodynamics") > 0;
+  const bool coupled = solid.effects.count(kHydrodynamics) > 0;
+  const bool bonded = solid.effects.count(kCohesion) > 0;
   if (coupled) ep.listen<porefrac::hydro_t>(kHydro);
   ParticleWriter writer(options.out, bodies.size());
   writer.write(0.0, bodies, model.hydro.force);
 
-  ep.publish(transport::channel::kShapes, make_shapes(ep.run_id(), bodies));
-  if (solid.effects.count("cohesion"))
-    ep.publish(transport::channel::kBonds, make_bonds(ep.run_id(), bodies, model.bonds));
+  const std::int8_t exchange =
+      (coupled ? porefrac::shapes_t::LOADS : 0) | (bonded ? porefrac::shapes_t::BONDS : 0);
+  ep.publish(transport::channel::kShapes,
+             make_shapes(ep.run_id(), bodies, exchange, expected_particle_speed(scene, solid)));
+  if (bonded) ep.publish(transport::channel::kBonds, make_bonds(ep.run_id(), bodies, model.bonds));
   session.hello("porefrac_dem", names);
   const double dt = scene.run.dt;
   std::vector<std::int32_t> broken;  // bonds broken during the previous step

@@ -9,9 +9,12 @@ add_library(porefrac_lbm_lib
   flow_channels.cpp
   particle_map.cpp
   probes.cpp
-  fluid_run.cpp)
+  fluid_run.cpp
+  scene/fluid_spec.cpp
+  scene/fluid_boundaries.cpp
+  scene/fluid_scene.cpp)
 target_include_directories(porefrac_lbm_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(porefrac_lbm_lib PUBLIC porefrac_scene porefrac_transport porefrac_io
+target_link_libraries(porefrac_lbm_lib PUBLIC porefrac_transport porefrac_run
                       OpenMP::OpenMP_CXX)
 
 add_executable(porefrac_lbm main.cpp)
@@ -23,4 +26,4 @@ target_link_libraries(lbm_bench PRIVATE porefrac_lbm_lib)
 
 # A second fluid solver: analytic Stokes drag, no lattice (proves the fluid role is swappable).
 add_executable(porefrac_stokes stokes/stokes_main.cpp)
-target_link_libraries(porefrac_stokes PRIVATE porefrac_scene porefrac_transport)
+target_link_libraries(porefrac_stokes PRIVATE porefrac_transport porefrac_run)

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "collide_stream.hpp"
-#include "io/h5_series.hpp"
-#include "io/xdmf.hpp"
+#include "run/h5_series.hpp"
+#include "run/xdmf.hpp"
 
 namespace porefrac::lbm {
 

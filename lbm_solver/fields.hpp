@@ -7,7 +7,7 @@
 
 #include "coverage.hpp"
 #include "grid.hpp"
-#include "scene/units.hpp"
+#include "run/units.hpp"
 
 namespace porefrac::lbm {
 

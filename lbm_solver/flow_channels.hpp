@@ -10,7 +10,7 @@
 
 #include "coverage.hpp"
 #include "porefrac/bonds_t.hpp"
-#include "scene/units.hpp"
+#include "run/units.hpp"
 
 namespace porefrac::lbm {
 

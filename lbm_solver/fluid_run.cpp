@@ -31,7 +31,7 @@ porefrac::hydro_t make_hydro(std::int64_t run_id, std::int64_t step, const std::
   return h;
 }
 
-FieldWindow output_window(const scene::FluidSpec& f) {
+FieldWindow output_window(const FluidSpec& f) {
   FieldWindow w;
   for (int a = 0; a < 3; ++a) {
     w.lo[a] = static_cast<int>(std::floor(f.output_min[a] / f.dx + 1e-9));
@@ -41,12 +41,12 @@ FieldWindow output_window(const scene::FluidSpec& f) {
   return w;
 }
 
-void print_setup(const scene::Scene& scene, const ModelSetup& s, int threads) {
-  const auto& f = *scene.fluid;
+void print_setup(const FluidScene& scene, const ModelSetup& s, double particle_speed, int threads) {
+  const auto& f = scene.fluid;
   std::cout << "fluid: " << f.cells[0] << " x " << f.cells[1] << " x " << f.cells[2] << " cells, "
             << f.collision << " (" << f.precision << " precision), tau = " << f.tau
-            << ", lattice viscosity = " << (f.tau - 0.5) / 3.0
-            << ", expected Mach = " << scene.expected_lattice_speed() / scene::kLatticeSoundSpeed
+            << ", lattice viscosity = " << (f.tau - 0.5) / 3.0 << ", expected Mach = "
+            << scene.expected_lattice_speed(particle_speed) / scene::kLatticeSoundSpeed
             << " (limit " << f.max_mach << "), threads = " << threads << "\n";
   if (f.collision == "trt")
     std::cout << "fluid: TRT magic " << f.trt_magic << ", omega- = " << s.update.omega_minus
@@ -59,31 +59,40 @@ bool due(std::int64_t n, std::int64_t every) {
 
 }  // namespace
 
-int run_fluid(const scene::Scene& scene, const transport::ProcessOptions& options) {
-  const auto& fluid = *scene.fluid;
+int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
+  const auto& fluid = scene.fluid;
   const ModelSetup setup = model_setup(scene);
   const scene::LatticeUnits& units = setup.units;
   omp_set_num_threads(options.threads);
-  print_setup(scene, setup, options.threads);
 
   transport::Endpoint ep(
       {options.lcm_url, options.run_id, "fluid", options.fault_drop, scene.run.seed * 2 + 2});
   const double stall = options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout;
   transport::SolverSession session(ep, "fluid", stall);
-  const bool coupled = scene.solid && scene.solid->effects.count("hydrodynamics") > 0;
-  ParticleMap particles;
-  const bool channels =
-      coupled && fluid.channel_gamma > 0.0 && scene.solid->effects.count("cohesion") > 0;
-  if (coupled) {
+  // What crosses between the solvers is the solid's to declare, in SHAPES.
+  if (scene.has_solid) {
     ep.listen<porefrac::shapes_t>(transport::channel::kShapes);
-    ep.listen<porefrac::kinematics_t>(kKinematics);
+    ep.listen<porefrac::bonds_t>(transport::channel::kBonds);
   }
-  if (channels) ep.listen<porefrac::bonds_t>(transport::channel::kBonds);
   std::cout << "fluid: listening" << std::endl;  // launch/replay.sh waits for this line
+  porefrac::shapes_t shapes{};
+  if (scene.has_solid)
+    shapes =
+        session.await<porefrac::shapes_t>(transport::channel::kShapes, transport::channel::kOnce);
+  try {
+    check_mach(scene, shapes.speed_scale);
+  } catch (const scene::SceneError& e) {
+    throw process::RunAborted(e.what());
+  }
+  print_setup(scene, setup, shapes.speed_scale, options.threads);
+  const bool coupled = (shapes.exchange & porefrac::shapes_t::LOADS) != 0;
+  const bool channels =
+      coupled && fluid.channel_gamma > 0.0 && (shapes.exchange & porefrac::shapes_t::BONDS) != 0;
+  ParticleMap particles;
   if (coupled) {
-    particles = ParticleMap(
-        session.await<porefrac::shapes_t>(transport::channel::kShapes, transport::channel::kOnce),
-        units, fluid.particle_shape == "core");
+    // KINEMATICS 0 follows STEP 0, which waits for this process's HELLO.
+    ep.listen<porefrac::kinematics_t>(kKinematics);
+    particles = ParticleMap(shapes, units, fluid.particle_shape == "core");
   }
   std::vector<std::string> effects{fluid.collision};
   if (fluid.body_force != scene::Vec3{}) effects.push_back("body_force");
@@ -121,7 +130,7 @@ int run_fluid(const scene::Scene& scene, const transport::ProcessOptions& option
       try {
         particles.update(kin);
       } catch (const std::runtime_error& e) {
-        throw transport::RunAborted(e.what());
+        throw process::RunAborted(e.what());
       }
       if (channels && kin.n_broken > 0) model->open_channels(kin.broken);
       model->set_particles(particles.motion());

@@ -90,7 +90,7 @@ class Model final : public FluidModel {
   std::vector<LinkLoad> link_loads_;
 };
 
-FaceCondition lattice_condition(const scene::BoundarySpec& b, const scene::LatticeUnits& u) {
+FaceCondition lattice_condition(const BoundarySpec& b, const scene::LatticeUnits& u) {
   FaceCondition c;
   if (b.type == "wall") c.type = BoundaryType::Wall;
   if (b.type == "free_slip") c.type = BoundaryType::FreeSlip;
@@ -106,7 +106,7 @@ FaceCondition lattice_condition(const scene::BoundarySpec& b, const scene::Latti
   return c;
 }
 
-SignedDistance static_distance(const scene::StaticSolidSpec& s, double dx) {
+SignedDistance static_distance(const StaticSolidSpec& s, double dx) {
   if (s.shape == "sphere") {
     const double c[3] = {s.centre[0] / dx, s.centre[1] / dx, s.centre[2] / dx}, r = s.radius / dx;
     return [=](const double p[3]) {
@@ -130,8 +130,8 @@ SignedDistance static_distance(const scene::StaticSolidSpec& s, double dx) {
 
 }  // namespace
 
-ModelSetup model_setup(const scene::Scene& scene) {
-  const auto& f = *scene.fluid;
+ModelSetup model_setup(const FluidScene& scene) {
+  const auto& f = scene.fluid;
   ModelSetup s;
   s.cells = f.cells;
   s.units = scene::LatticeUnits{f.dx, scene.run.dt, f.density};

@@ -9,7 +9,7 @@
 #include "collide_stream.hpp"
 #include "fields.hpp"
 #include "flow_channels.hpp"
-#include "scene/scene.hpp"
+#include "scene/fluid_scene.hpp"
 
 namespace porefrac::lbm {
 
@@ -44,7 +44,7 @@ struct ModelSetup {  // lattice units
   std::vector<std::pair<SignedDistance, double>> static_solids;  // distance, gamma
 };
 
-ModelSetup model_setup(const scene::Scene& scene);
+ModelSetup model_setup(const FluidScene& scene);
 std::unique_ptr<FluidModel> make_model(const ModelSetup& setup);
 
 }  // namespace porefrac::lbm

@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "fluid_run.hpp"
-#include "transport/solver_main.hpp"
+#include "run/solver_main.hpp"
 
 int main(int argc, char** argv) {
   using namespace porefrac;
@@ -14,9 +14,10 @@ int main(int argc, char** argv) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
     execv("/proc/self/exe", argv);
   }
-  return transport::solver_main(
-      argc, argv, "porefrac_lbm", "fluid", [](const scene::Scene&) { return 0; },
-      [](const scene::Scene& s, int, const transport::ProcessOptions& o) {
+  return process::solver_main(
+      argc, argv, "porefrac_lbm", "fluid",
+      [](const std::string& file) { return lbm::load_fluid_scene(file, "porefrac_lbm"); },
+      [](const lbm::FluidScene& s, const process::ProcessOptions& o) {
         return lbm::run_fluid(s, o);
       });
 }

@@ -7,7 +7,7 @@
 #include "coverage.hpp"
 #include "porefrac/kinematics_t.hpp"
 #include "porefrac/shapes_t.hpp"
-#include "scene/units.hpp"
+#include "run/units.hpp"
 
 namespace porefrac::lbm {
 

@@ -2,7 +2,7 @@
 
 namespace porefrac::lbm {
 
-ProbeWriter::ProbeWriter(const std::string& dir, const std::vector<scene::ProbeSpec>& probes,
+ProbeWriter::ProbeWriter(const std::string& dir, const std::vector<ProbeSpec>& probes,
                          const scene::LatticeUnits& units)
     : probes_(probes), units_(units) {
   if (probes_.empty()) return;

@@ -6,19 +6,19 @@
 #include <string>
 #include <vector>
 
-#include "io/h5_series.hpp"
 #include "lbm_model.hpp"
+#include "run/h5_series.hpp"
 
 namespace porefrac::lbm {
 
 class ProbeWriter {
  public:
-  ProbeWriter(const std::string& dir, const std::vector<scene::ProbeSpec>& probes,
+  ProbeWriter(const std::string& dir, const std::vector<ProbeSpec>& probes,
               const scene::LatticeUnits& units);
   void write(double time, const FluidModel& model);
 
  private:
-  std::vector<scene::ProbeSpec> probes_;
+  std::vector<ProbeSpec> probes_;
   scene::LatticeUnits units_;
   std::unique_ptr<io::H5Series> h5_;
 };

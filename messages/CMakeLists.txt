@@ -13,14 +13,24 @@ add_custom_command(
   COMMENT "lcm-gen: porefrac message types")
 add_custom_target(porefrac_lcm_types DEPENDS ${GEN_HEADERS})
 
+# The shared run layer every process links: strict scene reading, [run] and [domain], units,
+# the process lifecycle and the HDF5/XDMF writers. It depends on nothing else in porefrac.
+add_library(porefrac_run
+  run/toml_reader.cpp
+  run/run_scene.cpp
+  run/process_options.cpp
+  run/h5_series.cpp
+  run/xdmf.cpp)
+target_include_directories(porefrac_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(porefrac_run PUBLIC tomlplusplus::tomlplusplus HDF5::HDF5)
+
 add_library(porefrac_transport
   transport/endpoint.cpp
   transport/validate.cpp
   transport/fault_injection.cpp
-  transport/process_options.cpp
   transport/solver_session.cpp)
 add_dependencies(porefrac_transport porefrac_lcm_types)
 target_include_directories(porefrac_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Generated and third-party headers: not ours to warn about.
 target_include_directories(porefrac_transport SYSTEM PUBLIC ${GEN_DIR} ${LCM_INCLUDE_DIR})
-target_link_libraries(porefrac_transport PUBLIC ${LCM_LIBRARY})
+target_link_libraries(porefrac_transport PUBLIC porefrac_run ${LCM_LIBRARY})

@@ -1,10 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Helpers shared by the test folders (scene texts).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
 add_executable(unit_tests
-  unit/scene_test.cpp
+  unit/run_scene_test.cpp
   unit/message_test.cpp)
-target_link_libraries(unit_tests PRIVATE porefrac_dem_lib porefrac_coupler_lib GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE porefrac_run porefrac_transport GTest::gtest_main)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # The endpoint tests use a real LCM bus, so they run inside a private network namespace.
@@ -15,7 +18,7 @@ set_tests_properties(endpoint PROPERTIES LABELS unit TIMEOUT 60)
 
 add_executable(integration_tests integration/run_helpers.cpp integration/run_test.cpp
                integration/swap_test.cpp)
-target_link_libraries(integration_tests PRIVATE porefrac_lbm_lib GTest::gtest_main)
+target_link_libraries(integration_tests PRIVATE porefrac_lbm_lib porefrac_dem_lib GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE PF_ROOT="${PROJECT_SOURCE_DIR}"
                            PF_BUILD="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(integration_tests PROPERTIES LABELS integration TIMEOUT 180)

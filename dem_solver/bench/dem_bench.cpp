@@ -23,13 +23,13 @@ constexpr double kThickness = 4.8e-3, kCell = 2e-3, kRadius = 1e-4;
 constexpr int kBuildSubsteps = 100000;
 constexpr double kCoupledDt = 1e-3;
 
-scene::Scene base(int n_side_x, int n_side_y, double height) {
-  scene::Scene s;
+dem::SolidScene base(int n_side_x, int n_side_y, double height) {
+  dem::SolidScene s;
   s.file = "bench";
   s.run.dt = kCoupledDt;
   s.run.steps = 1;
   s.domain.size = {n_side_x * kCell + 2 * kCell, n_side_y * kCell + 2 * kCell, height};
-  scene::SolidSpec solid;
+  dem::SolidSpec solid;
   solid.effects = {"particle_contact"};
   solid.substeps = kBuildSubsteps;
   solid.walls = {};
@@ -38,12 +38,12 @@ scene::Scene base(int n_side_x, int n_side_y, double height) {
   return s;
 }
 
-scene::Scene prism_scene(int nx, int ny) {
-  scene::Scene s = base(nx, ny, 2 * kThickness);
-  auto& solid = *s.solid;
+dem::SolidScene prism_scene(int nx, int ny) {
+  dem::SolidScene s = base(nx, ny, 2 * kThickness);
+  auto& solid = s.solid;
   solid.effects.insert("cohesion");
   solid.bonds = {kModulus, kModulus, 1.0, true, 0.0, 0.0, -1.0};  // unbreakable here
-  scene::PrismGridSpec g;
+  dem::PrismGridSpec g;
   g.radius = kRadius;
   g.density = kRho;
   g.origin = {kCell, kCell, 0.5 * kThickness};
@@ -54,17 +54,17 @@ scene::Scene prism_scene(int nx, int ny) {
   return s;
 }
 
-scene::Scene sphere_scene(int nx, int ny, int nz) {
-  scene::Scene s = base(nx, ny, (nz + 2) * kCell);
+dem::SolidScene sphere_scene(int nx, int ny, int nz) {
+  dem::SolidScene s = base(nx, ny, (nz + 2) * kCell);
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        scene::SphereSpec sp;
+        dem::SphereSpec sp;
         sp.radius = 0.5 * kCell;
         sp.density = kRho;
         sp.position = {(i + 1.5) * kCell, (j + 1.5) * kCell, (k + 1.5) * kCell};
         sp.velocity = {0.01 * std::sin(i + 2.0 * j), 0.01 * std::cos(3.0 * k + j), 0.0};
-        s.solid->spheres.push_back(sp);
+        s.solid.spheres.push_back(sp);
       }
   return s;
 }
@@ -75,7 +75,7 @@ void stir(dem::Model& m) {
     m.bodies.v[i] += dem::Vec3(1e-3 * std::sin(1.7 * i), 1e-3 * std::cos(2.3 * i), 0.0);
 }
 
-void measure(const char* what, const scene::Scene& s, int steps) {
+void measure(const char* what, const dem::SolidScene& s, int steps) {
   for (int threads : {1, 2}) {
     auto model = dem::build_model(s);
     stir(*model);

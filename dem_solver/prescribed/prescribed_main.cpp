@@ -9,18 +9,21 @@
 #include "messages_out.hpp"
 #include "model.hpp"
 #include "particle_writer.hpp"
-#include "transport/solver_main.hpp"
+#include "run/solver_main.hpp"
+#include "transport/solver_session.hpp"
 
 namespace {
 
 using namespace porefrac;
 using dem::Bodies;
+using dem::SolidScene;
 using dem::Vec3;
 namespace ch = transport::channel;
 
 struct Path {
+  SolidScene scene;
   Bodies start;  // state at t = 0
-  scene::MotionSpec motion;
+  dem::MotionSpec motion;
 
   // Positions, velocities and orientations at time t.
   void place(double t, Bodies& b) const {
@@ -46,24 +49,27 @@ struct Path {
   }
 };
 
-Path prepare(const scene::Scene& s) {
-  if (s.solid->motion.kind.empty())
+Path prepare(const std::string& file) {
+  Path p;
+  p.scene = dem::load_solid_scene(file, "porefrac_prescribed");
+  const SolidScene& s = p.scene;
+  if (s.solid.motion.kind.empty())
     throw scene::SceneError(s.file +
                             ": key 'solid.motion': missing (porefrac_prescribed "
                             "moves particles on a prescribed path)");
-  Path p;
   std::vector<std::string> keys;
   dem::add_scene_bodies(s, p.start, keys);
-  p.motion = s.solid->motion;
+  p.motion = s.solid.motion;
   return p;
 }
 
-int run(const scene::Scene& scene, const Path& path, const transport::ProcessOptions& options) {
+int run(const Path& path, const process::ProcessOptions& options) {
+  const SolidScene& scene = path.scene;
   transport::Endpoint ep(
       {options.lcm_url, options.run_id, "solid", options.fault_drop, scene.run.seed * 2 + 1});
   const double stall = options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout;
   transport::SolverSession session(ep, "solid", stall);
-  const bool coupled = scene.solid->effects.count("hydrodynamics") > 0;
+  const bool coupled = scene.solid.effects.count(dem::kHydrodynamics) > 0;
   if (coupled) ep.listen<porefrac::hydro_t>(ch::kHydro);
   Bodies bodies = path.start;
   path.place(0.0, bodies);
@@ -72,7 +78,9 @@ int run(const scene::Scene& scene, const Path& path, const transport::ProcessOpt
   writer.write(0.0, bodies, hydro);
   std::cout << "solid: " << bodies.size() << " particles on a prescribed path (" << path.motion.kind
             << ")\n";
-  ep.publish(ch::kShapes, dem::make_shapes(ep.run_id(), bodies));
+  ep.publish(ch::kShapes,
+             dem::make_shapes(ep.run_id(), bodies, coupled ? porefrac::shapes_t::LOADS : 0,
+                              dem::expected_particle_speed(scene, scene.solid)));
   session.hello("porefrac_prescribed", {"prescribed_" + path.motion.kind});
   const double dt = scene.run.dt;
   for (std::int64_t n = 0;; ++n) {
@@ -97,5 +105,5 @@ int run(const scene::Scene& scene, const Path& path, const transport::ProcessOpt
 }  // namespace
 
 int main(int argc, char** argv) {
-  return transport::solver_main(argc, argv, "porefrac_prescribed", "solid", prepare, run);
+  return process::solver_main(argc, argv, "porefrac_prescribed", "solid", prepare, run);
 }

@@ -5,7 +5,9 @@
 #include <iostream>
 #include <numbers>
 
-#include "transport/solver_main.hpp"
+#include "run/run_scene.hpp"
+#include "run/solver_main.hpp"
+#include "transport/solver_session.hpp"
 
 namespace {
 
@@ -15,8 +17,8 @@ namespace ch = transport::channel;
 porefrac::hydro_t stokes_loads(const porefrac::shapes_t& shapes, const porefrac::kinematics_t& k,
                                double mu) {
   if (k.n != shapes.n || k.id != shapes.id)
-    throw transport::RunAborted("KINEMATICS of step " + std::to_string(k.step) +
-                                " does not list the particles of SHAPES");
+    throw process::RunAborted("KINEMATICS of step " + std::to_string(k.step) +
+                              " does not list the particles of SHAPES");
   porefrac::hydro_t h;
   h.run_id = k.run_id;
   h.step = k.step;
@@ -33,8 +35,26 @@ porefrac::hydro_t stokes_loads(const porefrac::shapes_t& shapes, const porefrac:
   return h;
 }
 
-int run(const scene::Scene& scene, const transport::ProcessOptions& options) {
-  const double mu = scene.fluid->density * scene.fluid->viscosity;
+// The physical fluid is all this solver reads of [fluid]; [fluid.lattice] belongs to lattice
+// solvers and is passed over; any other key is something it does not model.
+scene::RunScene load(const std::string& file) {
+  const toml::table root = scene::parse_scene_file(file);
+  scene::RunScene s = scene::read_run_scene(root, file);
+  if (!s.has_fluid) s.fail(scene::kFluidRole, "missing (porefrac_stokes needs it)");
+  if (!s.has_solid) s.fail(scene::kSolidRole, "missing (porefrac_stokes needs particles to drag)");
+  const scene::TableReader fluid = scene::TableReader(root, "", file).table(scene::kFluidRole);
+  scene::read_fluid_properties(fluid);
+  fluid.skip("lattice");
+  try {
+    fluid.reject_unknown();
+  } catch (const scene::SceneError& e) {
+    throw scene::SceneError(std::string(e.what()) + " (porefrac_stokes does not model it)");
+  }
+  return s;
+}
+
+int run(const scene::RunScene& scene, const process::ProcessOptions& options) {
+  const double mu = scene.fluid_properties->density * scene.fluid_properties->viscosity;
   transport::Endpoint ep(
       {options.lcm_url, options.run_id, "fluid", options.fault_drop, scene.run.seed * 2 + 2});
   const double stall = options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout;
@@ -42,10 +62,14 @@ int run(const scene::Scene& scene, const transport::ProcessOptions& options) {
   ep.listen<porefrac::shapes_t>(ch::kShapes);
   ep.listen<porefrac::kinematics_t>(ch::kKinematics);
   const auto shapes = session.await<porefrac::shapes_t>(ch::kShapes, ch::kOnce);
+  if (!(shapes.exchange & porefrac::shapes_t::LOADS))
+    throw process::RunAborted(
+        "the solid takes no hydrodynamic loads (SHAPES.exchange), "
+        "so porefrac_stokes has nothing to compute");
   for (int i = 0; i < shapes.n; ++i)
     if (shapes.kind[i] != porefrac::shapes_t::SPHERE)
-      throw transport::RunAborted("porefrac_stokes handles spheres only; particle " +
-                                  std::to_string(shapes.id[i]) + " is not one");
+      throw process::RunAborted("porefrac_stokes handles spheres only; particle " +
+                                std::to_string(shapes.id[i]) + " is not one");
   std::cout << "fluid: Stokes drag on " << shapes.n << " spheres, mu = " << mu << " Pa s\n";
   session.hello("porefrac_stokes", {"stokes_drag"});
   std::int64_t checksum = 0;
@@ -67,14 +91,5 @@ int run(const scene::Scene& scene, const transport::ProcessOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return transport::solver_main(
-      argc, argv, "porefrac_stokes", "fluid",
-      [](const scene::Scene& s) {
-        if (!s.solid || !s.solid->effects.count("hydrodynamics"))
-          throw scene::SceneError(s.file +
-                                  ": key 'solid.effects': porefrac_stokes needs "
-                                  "particles with the hydrodynamics effect");
-        return 0;
-      },
-      [](const scene::Scene& s, int, const transport::ProcessOptions& o) { return run(s, o); });
+  return process::solver_main(argc, argv, "porefrac_stokes", "fluid", load, run);
 }

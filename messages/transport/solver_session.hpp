@@ -5,14 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "run/process_options.hpp"
 #include "transport/endpoint.hpp"
 
 namespace porefrac::transport {
 
-// Thrown when the run must end early; main() prints it and exits 1.
-struct RunAborted : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using process::RunAborted;
 
 class SolverSession {
  public:

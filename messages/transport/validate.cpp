@@ -51,6 +51,9 @@ std::string validate(const porefrac::shapes_t& m) {
                  check_count(m.face_data_size, m.face_data.size(), "face_data")})
     if (!r.empty()) return r;
   if (!all_finite(m.radius) || !all_finite<3>(m.vertices)) return "non-finite geometry";
+  if (m.exchange & ~(porefrac::shapes_t::LOADS | porefrac::shapes_t::BONDS))
+    return "unknown exchange flags";
+  if (!std::isfinite(m.speed_scale) || m.speed_scale < 0.0) return "bad speed scale";
   long vertices = 0;
   for (int i = 0; i < m.n; ++i) {
     if (m.kind[i] == porefrac::shapes_t::SPHERE && m.radius[i] <= 0.0)

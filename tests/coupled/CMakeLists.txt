@@ -5,7 +5,7 @@ add_executable(coupled_tests
   track.cpp
   strack_cook_test.cpp
   dkt_test.cpp)
-target_link_libraries(coupled_tests PRIVATE porefrac_io GTest::gtest_main)
+target_link_libraries(coupled_tests PRIVATE porefrac_run GTest::gtest_main)
 target_include_directories(coupled_tests PRIVATE ../integration)
 target_compile_definitions(coupled_tests PRIVATE PF_ROOT="${PROJECT_SOURCE_DIR}"
                            PF_BUILD="${PROJECT_BINARY_DIR}")

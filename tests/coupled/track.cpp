@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "io/h5_series.hpp"
+#include "run/h5_series.hpp"
 
 namespace porefrac::test {
 

@@ -7,7 +7,8 @@ add_executable(dem_tests
   bonds_test.cpp
   weibull_test.cpp
   bad_input_test.cpp
-  determinism_test.cpp)
+  determinism_test.cpp
+  solid_scene_test.cpp)
 target_link_libraries(dem_tests PRIVATE porefrac_dem_lib GTest::gtest_main)
 target_compile_definitions(dem_tests PRIVATE PF_SCENES="${PROJECT_SOURCE_DIR}/launch/scenes")
 gtest_discover_tests(dem_tests PROPERTIES LABELS unit)

@@ -24,7 +24,7 @@ std::string error_of(const std::string& solid) {
   const std::string file = testing::TempDir() + "dem_bad_input.toml";
   std::ofstream(file) << kBase << solid;
   try {
-    const auto scene = scene::load_scene(file);
+    const auto scene = dem::load_solid_scene(file, "porefrac_dem");
     dem::build_model(scene);
   } catch (const scene::SceneError& e) {
     return e.what();

@@ -14,17 +14,17 @@ namespace {
 
 // A bonded sample of 2 x 20 x 16 prisms (above the serial threshold) plus a ball hitting it.
 std::unique_ptr<dem::Model> sample() {
-  scene::Scene s;
+  dem::SolidScene s;
   s.file = "determinism";
   s.run.dt = 1e-5;
   s.run.seed = 4;
   s.domain.size = {0.05, 0.05, 0.01};
-  scene::SolidSpec solid;
+  dem::SolidSpec solid;
   solid.effects = {"particle_contact", "cohesion"};
   solid.substeps = 100;
   solid.contact = {2.1e5, 1.4e5, 0.4, 0.5, -1.0};
   solid.bonds = {1.75e6, 1.75e6, 0.002, true, 5.0, 0.0, -1.0};
-  scene::PrismGridSpec g;
+  dem::PrismGridSpec g;
   g.radius = 1e-4;
   g.density = 5000.0;
   g.origin = {0.002, 0.002, 0.001};
@@ -32,7 +32,7 @@ std::unique_ptr<dem::Model> sample() {
   g.nx = 20;
   g.ny = 16;
   solid.prism_grids.push_back(g);
-  scene::SphereSpec ball;
+  dem::SphereSpec ball;
   ball.radius = 0.002;
   ball.density = 7800.0;
   ball.position = {0.02, 0.0365, 0.0034};

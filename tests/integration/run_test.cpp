@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-#include "io/h5_series.hpp"
+#include "run/h5_series.hpp"
 #include "run_helpers.hpp"
 
 using namespace porefrac::test;

@@ -6,10 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/h5_series.hpp"
 #include "lbm_model.hpp"
+#include "run/h5_series.hpp"
 #include "run_helpers.hpp"
-#include "scene/scene.hpp"
+#include "scene/fluid_scene.hpp"
+#include "scene/solid_scene.hpp"
 
 using namespace porefrac::test;
 using porefrac::io::read_doubles;
@@ -46,10 +47,11 @@ TEST(Swap, RealLbmWithPrescribedFixedSphereGivesTheLbmOnlyDrag) {
   // The same flow with the fluid model alone: the sphere fixed at its place, the published load
   // being the mean of the last two steps.
   using namespace porefrac::lbm;
-  const auto scene = porefrac::scene::load_scene(scene_file);
+  const auto scene = load_fluid_scene(scene_file, "test");
   const ModelSetup setup = model_setup(scene);
   auto model = make_model(setup);
-  const auto& s = scene.solid->spheres[0];
+  const auto solid = porefrac::dem::load_solid_scene(scene_file, "test");
+  const auto& s = solid.solid.spheres[0];
   ParticleMotion p{};
   for (int a = 0; a < 3; ++a) p.x[a] = setup.units.length(s.position[a]);
   p.radius = setup.units.length(s.radius);

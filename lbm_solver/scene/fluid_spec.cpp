@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "run/units.hpp"
 #include "scene/fluid_boundaries.hpp"
-#include "scene/units.hpp"
 
-namespace porefrac::scene {
+namespace porefrac::lbm {
 namespace {
+
+using scene::TableReader;
 
 std::string one_of(const TableReader& t, const std::string& key, const std::string& fallback,
                    std::initializer_list<const char*> allowed) {
@@ -19,8 +21,8 @@ std::string one_of(const TableReader& t, const std::string& key, const std::stri
   t.fail(key, "'" + v + "' is not one of " + list);
 }
 
-void read_lattice(const TableReader& t, const RunSpec& run, const DomainSpec& domain,
-                  FluidSpec& f) {
+void read_cells(const TableReader& t, const scene::RunSpec& run, const scene::DomainSpec& domain,
+                FluidSpec& f) {
   for (int a = 0; a < 3; ++a) {
     const double n = domain.size[a] / f.dx;
     const long cells = std::lround(n);
@@ -28,14 +30,16 @@ void read_lattice(const TableReader& t, const RunSpec& run, const DomainSpec& do
       t.fail("dx", "domain.size must be a whole number (>= 3) of cells in every direction");
     f.cells[a] = static_cast<int>(cells);
   }
-  f.tau = relaxation_time(f.viscosity, f.dx, run.dt);
+  f.tau = scene::relaxation_time(f.viscosity, f.dx, run.dt);
   // tau -> 0.5 is zero lattice viscosity: BGK loses stability well before it.
-  if (f.tau < kMinTau)
-    t.fail("viscosity", "gives tau = " + std::to_string(f.tau) + " < " + std::to_string(kMinTau) +
-                            " after unit conversion; raise viscosity or run.dt, or lower dx");
+  if (f.tau < scene::kMinTau)
+    t.fail("dx", "with fluid.viscosity gives tau = " + std::to_string(f.tau) + " < " +
+                     std::to_string(scene::kMinTau) +
+                     " after unit conversion; raise viscosity or run.dt, or lower dx");
 }
 
-void read_output(const TableReader& t, const RunSpec& run, const DomainSpec& domain, FluidSpec& f) {
+void read_output(const TableReader& t, const scene::RunSpec& run, const scene::DomainSpec& domain,
+                 FluidSpec& f) {
   if (t.has("output_interval"))
     f.output_every = t.steps("output_interval", t.positive("output_interval"), run.dt);
   f.output_min = t.vec3("output_min", {0.0, 0.0, 0.0});
@@ -51,18 +55,14 @@ void read_output(const TableReader& t, const RunSpec& run, const DomainSpec& dom
   f.output_stride = static_cast<int>(stride);
 }
 
-}  // namespace
-
-FluidSpec read_fluid(const TableReader& t, const RunSpec& run, const DomainSpec& domain) {
-  FluidSpec f;
-  f.density = t.positive("density");
-  f.viscosity = t.positive("viscosity");
+// [fluid.lattice]: the numerics of this solver.
+void read_lattice(const TableReader& t, const scene::RunSpec& run, const scene::DomainSpec& domain,
+                  FluidSpec& f) {
   f.dx = t.positive("dx");
   f.collision = one_of(t, "collision", f.collision, {"bgk", "trt"});
   f.trt_magic = t.number("trt_magic", f.trt_magic);
   if (f.trt_magic <= 0.0) t.fail("trt_magic", "must be > 0");
   f.precision = one_of(t, "precision", f.precision, {"double", "single"});
-  f.body_force = t.vec3("body_force", {0.0, 0.0, 0.0});
   const std::int64_t depth = t.integer("solid_sampling_depth", f.sampling_depth);
   if (depth < 0 || depth > 6) t.fail("solid_sampling_depth", "must be in 0..6");
   f.sampling_depth = static_cast<int>(depth);
@@ -74,7 +74,20 @@ FluidSpec read_fluid(const TableReader& t, const RunSpec& run, const DomainSpec&
   f.average_force = t.boolean("average_force", f.average_force);
   f.channel_gamma = t.number("channel_gamma", 0.0);
   if (f.channel_gamma < 0.0 || f.channel_gamma > 1.0) t.fail("channel_gamma", "must be in [0, 1]");
-  read_lattice(t, run, domain, f);
+  read_cells(t, run, domain, f);
+  t.reject_unknown();
+}
+
+}  // namespace
+
+FluidSpec read_fluid(const TableReader& t, const scene::RunSpec& run,
+                     const scene::DomainSpec& domain) {
+  FluidSpec f;
+  const scene::FluidProperties matter = scene::read_fluid_properties(t);
+  f.density = matter.density;
+  f.viscosity = matter.viscosity;
+  read_lattice(t.table("lattice"), run, domain, f);
+  f.body_force = t.vec3("body_force", {0.0, 0.0, 0.0});
   read_output(t, run, domain, f);
   read_boundaries(t, domain, f);
   read_probes(t, run, domain, f);
@@ -83,4 +96,4 @@ FluidSpec read_fluid(const TableReader& t, const RunSpec& run, const DomainSpec&
   return f;
 }
 
-}  // namespace porefrac::scene
+}  // namespace porefrac::lbm

@@ -3,13 +3,17 @@
 #include <cmath>
 #include <set>
 
-namespace porefrac::scene {
+#include "run/faces.hpp"
+
+namespace porefrac::lbm {
 namespace {
 
+using scene::kFaceNames;
+using scene::TableReader;
+
 int face_index(const TableReader& t, const std::string& key, const std::string& name) {
-  for (int i = 0; i < 6; ++i)
-    if (name == kFaceNames[i]) return i;
-  t.fail(key, "'" + name + "' is not a face (x_low, x_high, y_low, y_high, z_low, z_high)");
+  if (const auto i = scene::face_index(name)) return *i;
+  t.fail(key, "'" + name + "' is not a face (" + scene::kFaceList + ")");
 }
 
 // A condition given as a name ("wall") or a table ({type = "pressure", pressure = 1e3}).
@@ -35,7 +39,7 @@ BoundarySpec read_condition(const TableReader& parent, const std::string& key) {
   return b;
 }
 
-InletSpec read_inlet(const TableReader& e, const DomainSpec& domain, double dx) {
+InletSpec read_inlet(const TableReader& e, const scene::DomainSpec& domain, double dx) {
   InletSpec in;
   in.face = face_index(e, "face", e.string("face"));
   in.condition.type = e.string("type");
@@ -54,7 +58,8 @@ InletSpec read_inlet(const TableReader& e, const DomainSpec& domain, double dx) 
       e.fail("min", "the region [min, max] must be a non-empty part of the face");
     in.lo[n] = static_cast<int>(std::lround(in.min[n] / dx));
     in.hi[n] = static_cast<int>(std::lround(in.max[n] / dx));
-    if (in.hi[n] <= in.lo[n]) e.fail("max", "the region is narrower than one cell (fluid.dx)");
+    if (in.hi[n] <= in.lo[n])
+      e.fail("max", "the region is narrower than one cell (fluid.lattice.dx)");
     ++n;
   }
   e.reject_unknown();
@@ -68,10 +73,10 @@ bool overlap(const InletSpec& a, const InletSpec& b) {
 
 }  // namespace
 
-void read_boundaries(const TableReader& t, const DomainSpec& domain, FluidSpec& f) {
+void read_boundaries(const TableReader& t, const scene::DomainSpec& domain, FluidSpec& f) {
   if (t.has("boundaries")) {
     const TableReader b = t.table("boundaries");
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < scene::kFaces; ++i)
       if (b.has(kFaceNames[i])) f.faces[i] = read_condition(b, kFaceNames[i]);
     b.reject_unknown();
     for (int a = 0; a < 3; ++a)
@@ -91,7 +96,8 @@ void read_boundaries(const TableReader& t, const DomainSpec& domain, FluidSpec& 
   }
 }
 
-void read_probes(const TableReader& t, const RunSpec& run, const DomainSpec& domain, FluidSpec& f) {
+void read_probes(const TableReader& t, const scene::RunSpec& run, const scene::DomainSpec& domain,
+                 FluidSpec& f) {
   if (t.has("probe_interval"))
     f.probe_every = t.steps("probe_interval", t.positive("probe_interval"), run.dt);
   if (!t.has("probes")) return;
@@ -135,4 +141,4 @@ void read_static_solids(const TableReader& t, FluidSpec& f) {
   }
 }
 
-}  // namespace porefrac::scene
+}  // namespace porefrac::lbm

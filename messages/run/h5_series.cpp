@@ -1,4 +1,4 @@
-#include "io/h5_series.hpp"
+#include "run/h5_series.hpp"
 
 #include <algorithm>
 #include <stdexcept>

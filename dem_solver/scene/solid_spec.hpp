@@ -5,40 +5,40 @@
 #include <string>
 #include <vector>
 
-#include "scene/common_spec.hpp"
-#include "scene/toml_reader.hpp"
+#include "run/run_scene.hpp"
+#include "run/toml_reader.hpp"
 
-namespace porefrac::scene {
+namespace porefrac::dem {
 
 // Per-particle keys shared by every particle kind.
 struct ParticleCommon {
   double radius = 0.0;   // sphere radius, or dilation radius R of a spheropolyhedron, m
   double density = 0.0;  // kg/m^3
-  Vec3 velocity{};
-  Vec3 omega{};
+  scene::Vec3 velocity{};
+  scene::Vec3 omega{};
   std::set<std::string> fixed;  // any of x, y, z, rotation, all
 };
 
 struct SphereSpec : ParticleCommon {
-  Vec3 position{};
+  scene::Vec3 position{};
 };
 
 // Triangular prism: the tile with corners a, b, c (same z) extruded by thickness along +z.
 // The core is the tile eroded by radius, so that the dilated surfaces of tiles fill the tile.
 struct PrismSpec : ParticleCommon {
-  Vec3 a{}, b{}, c{};
+  scene::Vec3 a{}, b{}, c{};
   double thickness = 0.0;
 };
 
 // Box of outer size `size` (core eroded by radius), rotated by the rotation vector `rotation`.
 struct BoxSpec : ParticleCommon {
-  Vec3 centre{}, size{}, rotation{};
+  scene::Vec3 centre{}, size{}, rotation{};
 };
 
 // A rectangle of nx x ny cells, each split into two right-triangle prisms (diagonals alternate).
 struct PrismGridSpec : ParticleCommon {
-  Vec3 origin{};
-  Vec3 cell{};  // dx, dy, thickness
+  scene::Vec3 origin{};
+  scene::Vec3 cell{};  // dx, dy, thickness
   int nx = 0, ny = 0;
   bool fix_left_x = false;  // the seed's symmetric boundary: x fixed at the left edge
 };
@@ -63,9 +63,9 @@ struct BondSpec {
 
 // Prescribed motion, for the prescribed-motion solid solver (porefrac_prescribed).
 struct MotionSpec {
-  std::string kind;        // empty (the DEM computes the motion), fixed, velocity, oscillation
-  Vec3 amplitude{};        // oscillation: x = x0 + A sin(2 pi f t), m
-  double frequency = 0.0;  // oscillation, Hz
+  std::string kind;         // empty (the DEM computes the motion), fixed, velocity, oscillation
+  scene::Vec3 amplitude{};  // oscillation: x = x0 + A sin(2 pi f t), m
+  double frequency = 0.0;   // oscillation, Hz
 };
 
 struct SolidSpec {
@@ -75,7 +75,7 @@ struct SolidSpec {
   double restitution = 1.0;     // normal restitution against walls (1: no damping)
   double wall_tangential_stiffness = 0.0;
   double wall_friction = 0.0;
-  std::set<std::string> walls;        // box faces that are walls: x-, x+, y-, y+, z-, z+
+  std::set<std::string> walls;        // box faces that are walls (scene::kFaceNames)
   double damping = 0.0;               // global damping rate, 1/s
   double max_initial_overlap = -1.0;  // m; < 0: 1 % of the smallest radius
   std::vector<SphereSpec> spheres;
@@ -87,13 +87,21 @@ struct SolidSpec {
   MotionSpec motion;
 };
 
+// Effect names the solid process's own code refers to.
+inline constexpr const char* kHydrodynamics = "hydrodynamics";
+inline constexpr const char* kCohesion = "cohesion";
+
 inline const std::set<std::string>& known_solid_effects() {
-  static const std::set<std::string> k{"gravity",       "buoyancy",         "hydrodynamics",
-                                       "wall_contact",  "particle_contact", "cohesion",
+  static const std::set<std::string> k{"gravity",       "buoyancy",         kHydrodynamics,
+                                       "wall_contact",  "particle_contact", kCohesion,
                                        "global_damping"};
   return k;
 }
 
-SolidSpec read_solid(const TableReader& t, const DomainSpec& domain, bool has_fluid);
+// Largest particle speed to expect, m/s: the initial speeds and, with a fluid, each sphere's
+// unbounded Stokes terminal speed (an upper estimate at small Re). For the fluid's Mach check.
+double expected_particle_speed(const scene::RunScene& run, const SolidSpec& solid);
 
-}  // namespace porefrac::scene
+SolidSpec read_solid(const scene::TableReader& t, const scene::DomainSpec& domain, bool has_fluid);
+
+}  // namespace porefrac::dem

@@ -1,8 +1,17 @@
-#include "scene/toml_reader.hpp"
+#include "run/toml_reader.hpp"
 
 #include <cmath>
 
 namespace porefrac::scene {
+
+toml::table parse_scene_file(const std::string& file) {
+  try {
+    return toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    throw SceneError(file + ":" + std::to_string(where.line) + ": " + std::string(e.description()));
+  }
+}
 
 TableReader::TableReader(const toml::table& table, std::string path, std::string file)
     : table_(table), path_(std::move(path)), file_(std::move(file)) {}

@@ -2,9 +2,15 @@
 // Command line shared by every porefrac process (documented in messages/PROTOCOL.md):
 //   --scene FILE --out DIR --run-id N [--lcm-url URL] [--fault-drop P] [--threads N] [--check]
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
-namespace porefrac::transport {
+namespace porefrac::process {
+
+// Thrown when the run must end early; the process prints it and exits 1.
+struct RunAborted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct ProcessOptions {
   std::string scene;
@@ -23,4 +29,4 @@ ProcessOptions parse_process_options(int argc, char** argv, const std::string& p
 // Ends this process when its parent (launch/run.sh) dies, so no orphan survives.
 void die_with_parent();
 
-}  // namespace porefrac::transport
+}  // namespace porefrac::process

@@ -3,29 +3,23 @@
 // load and check the scene (exit 2 with one line on bad input, before anything is written),
 // stop there with --check, otherwise run, mapping an aborted run or a runtime failure to 1.
 #include <iostream>
+#include <optional>
 #include <string>
 
-#include "scene/scene.hpp"
-#include "transport/process_options.hpp"
-#include "transport/solver_session.hpp"
+#include "run/process_options.hpp"
+#include "run/toml_reader.hpp"
 
-namespace porefrac::transport {
+namespace porefrac::process {
 
-// prepare(scene) validates what this solver needs (throwing scene::SceneError) and returns
-// its prepared state; run(scene, state, options) returns the exit status.
-template <class Prepare, class Run>
+// load(scene_file) reads and validates what this solver needs (throwing scene::SceneError)
+// and returns its prepared state; run(state, options) returns the exit status.
+template <class Load, class Run>
 int solver_main(int argc, char** argv, const std::string& program, const std::string& role,
-                Prepare prepare, Run run) {
+                Load load, Run run) {
   const ProcessOptions options = parse_process_options(argc, argv, program);
-  scene::Scene scene;
-  decltype(prepare(scene)) state;
+  std::optional<decltype(load(options.scene))> state;
   try {
-    scene = scene::load_scene(options.scene);
-    const bool present = role == "solid" ? scene.solid.has_value() : scene.fluid.has_value();
-    if (!present)
-      throw scene::SceneError(options.scene + ": key '" + role + "': missing (" + program +
-                              " needs it)");
-    state = prepare(scene);
+    state.emplace(load(options.scene));
   } catch (const scene::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -33,7 +27,7 @@ int solver_main(int argc, char** argv, const std::string& program, const std::st
   if (options.check_only) return 0;
   die_with_parent();
   try {
-    return run(scene, state, options);
+    return run(*state, options);
   } catch (const RunAborted& e) {
     std::cerr << role << ": stopped: " << e.what() << "\n";
   } catch (const std::exception& e) {
@@ -42,4 +36,4 @@ int solver_main(int argc, char** argv, const std::string& program, const std::st
   return 1;
 }
 
-}  // namespace porefrac::transport
+}  // namespace porefrac::process

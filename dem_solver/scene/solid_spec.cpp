@@ -1,13 +1,21 @@
 #include "scene/solid_spec.hpp"
 
-namespace porefrac::scene {
+#include <algorithm>
+#include <cmath>
+
+#include "run/faces.hpp"
+#include "run/units.hpp"
+
+namespace porefrac::dem {
 namespace {
 
+using scene::TableReader;
+
 const std::set<std::string> kFixable{"x", "y", "z", "rotation", "all"};
-const std::set<std::string> kWalls{"x-", "x+", "y-", "y+", "z-", "z+"};
+const std::set<std::string> kWalls(scene::kFaceNames.begin(), scene::kFaceNames.end());
 constexpr std::int64_t kMaxGridCells = 100000;
 
-void check_inside(const TableReader& t, const SphereSpec& s, const DomainSpec& d) {
+void check_inside(const TableReader& t, const SphereSpec& s, const scene::DomainSpec& d) {
   for (int a = 0; a < 3; ++a)
     if (s.position[a] - s.radius < 0.0 || s.position[a] + s.radius > d.size[a])
       t.fail("position", "sphere does not lie inside the box [0, domain.size]");
@@ -94,7 +102,21 @@ static MotionSpec read_motion(const TableReader& m) {
   return s;
 }
 
-SolidSpec read_solid(const TableReader& t, const DomainSpec& domain, bool has_fluid) {
+double expected_particle_speed(const scene::RunScene& run, const SolidSpec& solid) {
+  const auto& g = run.domain.gravity;
+  const double gravity = std::hypot(g[0], g[1], g[2]);
+  double u = 0.0;
+  for (const auto& s : solid.spheres) {
+    u = std::max(u, std::hypot(s.velocity[0], s.velocity[1], s.velocity[2]));
+    if (run.fluid_properties)
+      u = std::max(u,
+                   scene::stokes_terminal_speed(s.radius, s.density, run.fluid_properties->density,
+                                                run.fluid_properties->viscosity, gravity));
+  }
+  return u;
+}
+
+SolidSpec read_solid(const TableReader& t, const scene::DomainSpec& domain, bool has_fluid) {
   SolidSpec s;
   s.effects = t.string_set("effects");
   for (const auto& e : s.effects) {
@@ -158,4 +180,4 @@ SolidSpec read_solid(const TableReader& t, const DomainSpec& domain, bool has_fl
   return s;
 }
 
-}  // namespace porefrac::scene
+}  // namespace porefrac::dem

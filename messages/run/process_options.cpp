@@ -1,4 +1,4 @@
-#include "transport/process_options.hpp"
+#include "run/process_options.hpp"
 
 #include <signal.h>
 #include <sys/prctl.h>
@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string_view>
 
-namespace porefrac::transport {
+namespace porefrac::process {
 namespace {
 
 [[noreturn]] void usage_error(const std::string& program, const std::string& what) {
@@ -73,4 +73,4 @@ void die_with_parent() {
   if (getppid() == 1) std::exit(1);
 }
 
-}  // namespace porefrac::transport
+}  // namespace porefrac::process

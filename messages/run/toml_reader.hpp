@@ -10,15 +10,21 @@
 
 namespace porefrac::scene {
 
+// Bad input: the process prints it on one line and exits with status 2.
 struct SceneError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// Parses a scene file; a syntax error is a SceneError naming the file and line.
+toml::table parse_scene_file(const std::string& file);
 
 class TableReader {
  public:
   TableReader(const toml::table& table, std::string path, std::string file);
 
   bool has(const std::string& key) const { return table_.contains(key); }
+  // Marks a key as read by another process (a table it owns), so reject_unknown passes it.
+  void skip(const std::string& key) const { used_.insert(key); }
   bool is_table(const std::string& key) const { return has(key) && table_.get(key)->is_table(); }
   double number(const std::string& key) const;
   double positive(const std::string& key) const;  // a number > 0

@@ -1,4 +1,4 @@
-#include "io/xdmf.hpp"
+#include "run/xdmf.hpp"
 
 #include <cstdio>
 #include <fstream>

@@ -1,0 +1,74 @@
+#pragma once
+// The [fluid] table: the physical fluid (density, viscosity, body force), boundaries, probes,
+// static solids and field output; its [fluid.lattice] sub-table holds the numerics
+// (resolution, collision operator, precision, imprinting, Mach limit). SI values as read;
+// lattice values derived.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "run/run_scene.hpp"
+#include "run/toml_reader.hpp"
+
+namespace porefrac::lbm {
+
+using scene::Vec3;
+
+struct BoundarySpec {
+  std::string type = "wall";  // wall, free_slip, periodic, velocity, pressure
+  Vec3 velocity{};            // velocity: m/s
+  double pressure = 0.0;      // pressure: gauge pressure, Pa
+};
+
+struct InletSpec {  // a boundary on part of a face (the injection hole of seed fig. 6)
+  int face = 0;     // 2 * axis + (0 low, 1 high)
+  BoundarySpec condition;
+  std::array<double, 2> min{}, max{};  // along the face's other two axes, increasing order, m
+  std::array<int, 2> lo{}, hi{};       // derived: cell ranges [lo, hi)
+};
+
+struct ProbeSpec {
+  std::string name;
+  Vec3 position{};  // m
+};
+
+struct StaticSolidSpec {  // fixed solid or porous region, combined with the particles
+  std::string shape;      // box or sphere
+  Vec3 min{}, max{};      // box, m
+  Vec3 centre{};          // sphere, m
+  double radius = 0.0;    // sphere, m
+  double gamma = 1.0;     // solid fraction inside, (0, 1]
+};
+
+struct FluidSpec {
+  double density = 0.0;           // kg/m^3 (scene::FluidProperties)
+  double viscosity = 0.0;         // kinematic, m^2/s (scene::FluidProperties)
+  double dx = 0.0;                // lattice spacing, m; this and below: [fluid.lattice]
+  std::string collision = "bgk";  // bgk or trt
+  double trt_magic = 3.0 / 16.0;
+  std::string precision = "double";        // double or single
+  int sampling_depth = 2;                  // boundary cells are sampled on a (2^depth)^3 sub-grid
+  std::string particle_shape = "dilated";  // dilated or core (spheropolyhedra only)
+  double velocity_scale = 0.0;  // expected largest speed, m/s (0: the solid's, from SHAPES)
+  double max_mach = 0.3;
+  bool average_force = true;   // publish the mean load of the last two steps
+  double channel_gamma = 0.0;  // solid fraction of intact bonds' flow channels (0: none)
+  // The rest: [fluid] itself.
+  Vec3 body_force{};                // acceleration of the fluid, m/s^2 (pressure gradient / rho)
+  std::int64_t output_every = 0;    // fluid field interval, steps (0: first and last)
+  Vec3 output_min{}, output_max{};  // crop box, m (default: whole box)
+  int output_stride = 1;
+  std::array<BoundarySpec, 6> faces;  // indexed by scene::Face
+  std::vector<InletSpec> inlets;
+  std::vector<ProbeSpec> probes;
+  std::int64_t probe_every = 1;  // steps
+  std::vector<StaticSolidSpec> solids;
+  std::array<int, 3> cells{};  // derived: lattice size
+  double tau = 0.0;            // derived: relaxation time
+};
+
+FluidSpec read_fluid(const scene::TableReader& t, const scene::RunSpec& run,
+                     const scene::DomainSpec& domain);
+
+}  // namespace porefrac::lbm

@@ -1,0 +1,70 @@
+#include "run/run_scene.hpp"
+
+namespace porefrac::scene {
+namespace {
+
+RunSpec read_run(const TableReader& t) {
+  RunSpec r;
+  r.dt = t.positive("dt");
+  r.steps = t.steps("duration", t.positive("duration"), r.dt);
+  r.output_every = t.steps("output_interval", t.positive("output_interval"), r.dt);
+  const std::int64_t seed = t.integer("seed", 1);
+  if (seed < 0) t.fail("seed", "must be >= 0");
+  r.seed = static_cast<std::uint64_t>(seed);
+  r.stall_timeout = t.number("stall_timeout", r.stall_timeout);
+  if (r.stall_timeout <= 0.0) t.fail("stall_timeout", "must be > 0");
+  r.solid_solver = t.string("solid_solver", r.solid_solver);
+  r.fluid_solver = t.string("fluid_solver", r.fluid_solver);
+  if (r.solid_solver.empty()) t.fail("solid_solver", "must name an executable");
+  if (r.fluid_solver.empty()) t.fail("fluid_solver", "must name an executable");
+  t.reject_unknown();
+  return r;
+}
+
+DomainSpec read_domain(const TableReader& t) {
+  DomainSpec d;
+  d.size = t.vec3("size");
+  for (double s : d.size)
+    if (s <= 0.0) t.fail("size", "every extent must be > 0");
+  d.gravity = t.vec3("gravity", {0.0, 0.0, 0.0});
+  t.reject_unknown();
+  return d;
+}
+
+}  // namespace
+
+std::vector<std::string> RunScene::roles() const {
+  std::vector<std::string> r;
+  if (has_solid) r.push_back(kSolidRole);
+  if (has_fluid) r.push_back(kFluidRole);
+  return r;
+}
+
+void RunScene::fail(const std::string& key, const std::string& what) const {
+  throw SceneError(file + ": key '" + key + "': " + what);
+}
+
+FluidProperties read_fluid_properties(const TableReader& fluid) {
+  return FluidProperties{fluid.positive("density"), fluid.positive("viscosity")};
+}
+
+RunScene read_run_scene(const toml::table& root, const std::string& file) {
+  const TableReader top(root, "", file);
+  RunScene s;
+  s.file = file;
+  s.run = read_run(top.table("run"));
+  s.domain = read_domain(top.table("domain"));
+  s.has_solid = top.has(kSolidRole);
+  s.has_fluid = top.has(kFluidRole);
+  if (s.has_fluid) s.fluid_properties = read_fluid_properties(top.table(kFluidRole));
+  if (s.has_solid) top.table(kSolidRole);  // must be a table; its keys are the solid's
+  top.reject_unknown();
+  if (!s.has_fluid && !s.has_solid) top.fail("solid", "a scene needs a [solid] or a [fluid] table");
+  return s;
+}
+
+RunScene load_run_scene(const std::string& file) {
+  return read_run_scene(parse_scene_file(file), file);
+}
+
+}  // namespace porefrac::scene

@@ -1,0 +1,90 @@
+// The fluid process's [fluid] table: derived lattice values, and every bad input named with
+// the file and the key.
+#include <gtest/gtest.h>
+
+#include "scene/fluid_scene.hpp"
+#include "support/scene_text.hpp"
+
+using porefrac::lbm::load_fluid_scene;
+using namespace porefrac::testing;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  return porefrac::testing::error_of(text,
+                                     [](const std::string& p) { load_fluid_scene(p, "test"); });
+}
+std::string edit(const std::string& from, const std::string& to) {
+  return porefrac::testing::edit(kGoodScene, from, to);
+}
+
+}  // namespace
+
+TEST(FluidScene, GoodSceneLoadsWithDerivedLatticeValues) {
+  const auto s = load_fluid_scene(write_scene(kGoodScene), "test");
+  EXPECT_EQ(s.fluid.cells, (std::array<int, 3>{16, 16, 24}));
+  EXPECT_NEAR(s.fluid.tau, 0.8, 1e-12);
+  EXPECT_EQ(s.fluid.density, 1000.0);
+}
+
+TEST(FluidScene, UnknownAndMissingKeysAreNamed) {
+  EXPECT_NE(error_of(edit("dx = 5.0e-4", "dx = 5.0e-4\ndensty = 3.0"))
+                .find("'fluid.lattice.densty': unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(edit("viscosity = 1.0e-4", "viscosity = 1.0e-4\ndx = 5.0e-4"))
+                .find("'fluid.dx': unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(edit("[fluid.lattice]\ndx = 5.0e-4\n", "")).find("'fluid.lattice': missing"),
+            std::string::npos);
+}
+
+TEST(FluidScene, OutOfRangeValuesAreNamed) {
+  EXPECT_NE(error_of(edit("viscosity = 1.0e-4", "viscosity = 1.0e-9"))
+                .find("'fluid.lattice.dx': with fluid.viscosity gives tau"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(edit("dx = 5.0e-4", "dx = 3.0e-4")).find("'fluid.lattice.dx': domain.size must be"),
+      std::string::npos);
+  EXPECT_NE(error_of(edit("dx = 5.0e-4", "dx = 5.0e-4\ncollision = \"mrt\""))
+                .find("'fluid.lattice.collision': 'mrt' is not one of bgk, trt"),
+            std::string::npos);
+}
+
+TEST(FluidScene, ASceneWithoutFluidIsRefusedNamingTheProgram) {
+  std::string text = kGoodScene;
+  const auto a = text.find("[fluid]"), b = text.find("[solid]");
+  text.erase(a, b - a);
+  EXPECT_NE(error_of(text).find("'fluid': missing (test needs it)"), std::string::npos);
+}
+
+TEST(FluidScene, ExcessiveMachNumberIsRefusedWithTheKnobToTurn) {
+  // From the fluid's own velocity scale, at --check ...
+  const std::string msg = error_of(edit("dx = 5.0e-4", "dx = 5.0e-4\nvelocity_scale = 2.0"));
+  EXPECT_NE(msg.find("expected Mach number"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lower run.dt"), std::string::npos) << msg;
+  // ... and from the solid's estimate in SHAPES, once it arrives.
+  const auto s = load_fluid_scene(write_scene(kGoodScene), "test");
+  EXPECT_NO_THROW(porefrac::lbm::check_mach(s, 0.1));
+  EXPECT_THROW(porefrac::lbm::check_mach(s, 2.0), porefrac::scene::SceneError);
+}
+
+TEST(FluidScene, BoundaryInletAndProbeErrorsAreNamed) {
+  EXPECT_NE(error_of(kGoodScene + "[fluid.boundaries]\nx_low = \"sticky\"\n")
+                .find("'fluid.boundaries.x_low': 'sticky' is not a boundary"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGoodScene + "[fluid.boundaries]\nx_low = \"periodic\"\n")
+                .find("periodic must be set on both faces"),
+            std::string::npos);
+  const std::string inlet =
+      "[[fluid.inlets]]\nface = \"x_low\"\ntype = \"pressure\"\npressure = 1.0\n"
+      "min = [0.001, 0.001]\nmax = [0.004, 0.004]\n";
+  EXPECT_EQ(error_of(kGoodScene + inlet), "");
+  EXPECT_NE(
+      error_of(kGoodScene + inlet + inlet).find("'fluid.inlets[1].min': overlaps fluid.inlets[0]"),
+      std::string::npos);
+  EXPECT_NE(error_of(kGoodScene + "[[fluid.inlets]]\nface = \"top\"\n").find("'top' is not a face"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGoodScene + "[[fluid.probes]]\nname = \"p\"\nposition = [0.1, 0.0, 0.0]\n")
+                .find("'fluid.probes[0].position': probe lies outside the domain"),
+            std::string::npos);
+}

@@ -1,0 +1,66 @@
+// The shared part of a scene ([run], [domain], the physical fluid, which tables exist): every
+// bad input names the file and the key.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "run/run_scene.hpp"
+#include "support/scene_text.hpp"
+
+using porefrac::scene::load_run_scene;
+using namespace porefrac::testing;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  return porefrac::testing::error_of(text, [](const std::string& p) { load_run_scene(p); });
+}
+std::string edit(const std::string& from, const std::string& to) {
+  return porefrac::testing::edit(kGoodScene, from, to);
+}
+
+}  // namespace
+
+TEST(RunScene, GoodSceneGivesStepsRolesAndTheFluidAsMatter) {
+  const auto s = load_run_scene(write_scene(kGoodScene));
+  EXPECT_EQ(s.run.steps, 40);
+  EXPECT_EQ(s.run.output_every, 10);
+  EXPECT_EQ(s.roles(), (std::vector<std::string>{"solid", "fluid"}));
+  ASSERT_TRUE(s.fluid_properties);
+  EXPECT_EQ(s.fluid_properties->density, 1000.0);
+  EXPECT_EQ(s.fluid_properties->viscosity, 1.0e-4);
+}
+
+TEST(RunScene, SolverTablesAreNotReadHere) {
+  // The coupler accepts keys only a solver knows; that solver's check refuses them.
+  EXPECT_EQ(error_of(edit("dx = 5.0e-4", "dx = 5.0e-4\nnot_a_key = 3.0")), "");
+}
+
+TEST(RunScene, UnknownTopLevelTableIsNamed) {
+  EXPECT_NE(error_of(kGoodScene + "[extra]\na = 1\n").find("'extra': unknown key"),
+            std::string::npos);
+}
+
+TEST(RunScene, MissingAndMistypedSharedKeysAreNamed) {
+  EXPECT_NE(error_of(edit("viscosity = 1.0e-4\n", "")).find("'fluid.viscosity': missing"),
+            std::string::npos);
+  EXPECT_NE(error_of(edit("density = 1000.0", "density = \"water\""))
+                .find("'fluid.density': expected a number"),
+            std::string::npos);
+  EXPECT_NE(error_of(edit("size = [0.008, 0.008, 0.012]", "size = [0.008, 0.008]"))
+                .find("'domain.size': expected an array of 3 numbers"),
+            std::string::npos);
+  EXPECT_NE(error_of(edit("dt = 2.5e-4", "dt = -1.0")).find("'run.dt': must be > 0"),
+            std::string::npos);
+}
+
+TEST(RunScene, ASceneNeedsASolverTable) {
+  std::string text = kGoodScene;
+  text.erase(text.find("[fluid]"));
+  EXPECT_NE(error_of(text).find("needs a [solid] or a [fluid] table"), std::string::npos);
+}
+
+TEST(RunScene, SyntaxErrorGivesTheLine) {
+  const std::string msg = error_of("[run]\ndt = = 3\n");
+  EXPECT_TRUE(std::regex_search(msg, std::regex(":2: "))) << msg;
+}
