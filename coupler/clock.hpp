@@ -11,6 +11,7 @@
 #include "run/process_options.hpp"
 #include "run/run_scene.hpp"
 #include "transport/endpoint.hpp"
+#include "transport/process_endpoint.hpp"
 
 namespace porefrac::coupler {
 

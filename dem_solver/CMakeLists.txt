@@ -13,13 +13,16 @@ add_library(porefrac_dem_lib
   contact/geometry.cpp
   contact/features.cpp
   contact/contact_law.cpp
+  contact/linear_spring.cpp
+  contact/law_registry.cpp
   contact/neighbor_list.cpp
   bonds/bond_finder.cpp
   bonds/weibull.cpp
   effects/body_loads.cpp
   effects/wall_contact.cpp
   effects/particle_contact.cpp
-  effects/cohesion.cpp)
+  effects/cohesion.cpp
+  effects/registry.cpp)
 target_include_directories(porefrac_dem_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(porefrac_dem_lib PUBLIC porefrac_transport porefrac_run
                       Eigen3::Eigen OpenMP::OpenMP_CXX)

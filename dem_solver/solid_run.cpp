@@ -5,9 +5,11 @@
 #include <cmath>
 #include <iostream>
 
+#include "effects/registry.hpp"
 #include "integrator.hpp"
 #include "messages_out.hpp"
 #include "particle_writer.hpp"
+#include "transport/process_endpoint.hpp"
 #include "transport/solver_session.hpp"
 
 namespace porefrac::dem {
@@ -71,10 +73,9 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
   for (const auto& line : model.log) std::cout << line << "\n";
   std::cout << std::flush;
 
-  transport::Endpoint ep(
-      {options.lcm_url, options.run_id, "solid", options.fault_drop, scene.run.seed * 2 + 1});
-  const double stall = options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout;
-  transport::SolverSession session(ep, "solid", stall);
+  transport::Endpoint ep(transport::process_endpoint(options, "solid", scene.run.seed));
+  transport::SolverSession session(ep, "solid",
+                                   transport::stall_timeout(options, scene.run.stall_timeout));
   const bool coupled = solid.effects.count(kHydrodynamics) > 0;
   const bool bonded = solid.effects.count(kCohesion) > 0;
   if (coupled) ep.listen<porefrac::hydro_t>(kHydro);

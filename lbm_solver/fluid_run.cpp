@@ -8,6 +8,7 @@
 #include "lbm_model.hpp"
 #include "particle_map.hpp"
 #include "probes.hpp"
+#include "transport/process_endpoint.hpp"
 #include "transport/solver_session.hpp"
 
 namespace porefrac::lbm {
@@ -65,10 +66,9 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   const scene::LatticeUnits& units = setup.units;
   omp_set_num_threads(options.threads);
 
-  transport::Endpoint ep(
-      {options.lcm_url, options.run_id, "fluid", options.fault_drop, scene.run.seed * 2 + 2});
-  const double stall = options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout;
-  transport::SolverSession session(ep, "fluid", stall);
+  transport::Endpoint ep(transport::process_endpoint(options, "fluid", scene.run.seed));
+  transport::SolverSession session(ep, "fluid",
+                                   transport::stall_timeout(options, scene.run.stall_timeout));
   // What crosses between the solvers is the solid's to declare, in SHAPES.
   if (scene.has_solid) {
     ep.listen<porefrac::shapes_t>(transport::channel::kShapes);

@@ -28,6 +28,7 @@ add_library(porefrac_transport
   transport/endpoint.cpp
   transport/validate.cpp
   transport/fault_injection.cpp
+  transport/process_endpoint.cpp
   transport/solver_session.cpp)
 add_dependencies(porefrac_transport porefrac_lcm_types)
 target_include_directories(porefrac_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -26,3 +26,4 @@ gtest_discover_tests(integration_tests PROPERTIES LABELS integration TIMEOUT 180
 add_subdirectory(dem)
 add_subdirectory(lbm)
 add_subdirectory(coupled)
+add_subdirectory(coupler)

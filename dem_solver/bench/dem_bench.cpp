@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
+#include <string>
 
 #include "model.hpp"
 #include "solid_run.hpp"
@@ -23,50 +25,43 @@ constexpr double kThickness = 4.8e-3, kCell = 2e-3, kRadius = 1e-4;
 constexpr int kBuildSubsteps = 100000;
 constexpr double kCoupledDt = 1e-3;
 
-dem::SolidScene base(int n_side_x, int n_side_y, double height) {
-  dem::SolidScene s;
-  s.file = "bench";
-  s.run.dt = kCoupledDt;
-  s.run.steps = 1;
-  s.domain.size = {n_side_x * kCell + 2 * kCell, n_side_y * kCell + 2 * kCell, height};
-  dem::SolidSpec solid;
-  solid.effects = {"particle_contact"};
-  solid.substeps = kBuildSubsteps;
-  solid.walls = {};
-  solid.contact = {kKn, kKt, kMu, 0.5, -1.0};
-  s.solid = solid;
-  return s;
+// [run], [domain] and the contact law of a box of nx x ny cells of height h; no walls.
+std::string base(int n_side_x, int n_side_y, double height, const std::string& effects) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "[run]\ndt = " << kCoupledDt << "\nduration = " << kCoupledDt
+     << "\noutput_interval = " << kCoupledDt << "\n[domain]\nsize = ["
+     << n_side_x * kCell + 2 * kCell << ", " << n_side_y * kCell + 2 * kCell << ", " << height
+     << "]\n[solid]\neffects = [" << effects << "]\nsubsteps = " << kBuildSubsteps
+     << "\n[solid.contact]\nnormal_stiffness = " << kKn << "\ntangential_stiffness = " << kKt
+     << "\nfriction = " << kMu << "\nrestitution = 0.5\n";
+  return os.str();
 }
 
 dem::SolidScene prism_scene(int nx, int ny) {
-  dem::SolidScene s = base(nx, ny, 2 * kThickness);
-  auto& solid = s.solid;
-  solid.effects.insert("cohesion");
-  solid.bonds = {kModulus, kModulus, 1.0, true, 0.0, 0.0, -1.0};  // unbreakable here
-  dem::PrismGridSpec g;
-  g.radius = kRadius;
-  g.density = kRho;
-  g.origin = {kCell, kCell, 0.5 * kThickness};
-  g.cell = {kCell, kCell, kThickness};
-  g.nx = nx;
-  g.ny = ny;
-  solid.prism_grids.push_back(g);
-  return s;
+  std::ostringstream os;
+  os.precision(17);
+  os << base(nx, ny, 2 * kThickness, "\"particle_contact\", \"cohesion\"")
+     << "[solid.bonds]\nnormal_modulus = " << kModulus << "\ntangential_modulus = " << kModulus
+     << "\nthreshold = 1.0\nthreshold_is = \"mean\"\n"  // unbreakable here
+     << "[[solid.prism_grid]]\nradius = " << kRadius << "\ndensity = " << kRho << "\norigin = ["
+     << kCell << ", " << kCell << ", " << 0.5 * kThickness << "]\ncell = [" << kCell << ", "
+     << kCell << ", " << kThickness << "]\nnx = " << nx << "\nny = " << ny << "\n";
+  return dem::solid_scene_from_text(os.str(), "bench");
 }
 
 dem::SolidScene sphere_scene(int nx, int ny, int nz) {
-  dem::SolidScene s = base(nx, ny, (nz + 2) * kCell);
+  std::ostringstream os;
+  os.precision(17);
+  os << base(nx, ny, (nz + 2) * kCell, "\"particle_contact\"");
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        dem::SphereSpec sp;
-        sp.radius = 0.5 * kCell;
-        sp.density = kRho;
-        sp.position = {(i + 1.5) * kCell, (j + 1.5) * kCell, (k + 1.5) * kCell};
-        sp.velocity = {0.01 * std::sin(i + 2.0 * j), 0.01 * std::cos(3.0 * k + j), 0.0};
-        s.solid.spheres.push_back(sp);
-      }
-  return s;
+      for (int i = 0; i < nx; ++i)
+        os << "[[solid.spheres]]\nradius = " << 0.5 * kCell << "\ndensity = " << kRho
+           << "\nposition = [" << (i + 1.5) * kCell << ", " << (j + 1.5) * kCell << ", "
+           << (k + 1.5) * kCell << "]\nvelocity = [" << 0.01 * std::sin(i + 2.0 * j) << ", "
+           << 0.01 * std::cos(3.0 * k + j) << ", 0.0]\n";
+  return dem::solid_scene_from_text(os.str(), "bench");
 }
 
 // Gives every body a small deterministic velocity so that bonds and contacts work.

@@ -1,21 +1,29 @@
 #pragma once
-// Linear spring contact law of seed eq. (11): normal spring K_n with an optional dashpot set
-// by the normal restitution coefficient, tangential spring K_t with history, Coulomb cap
-// |F_t| <= mu |F_n|.
+// A contact law: the force at one contact point from its overlap and the relative velocity,
+// with a tangential spring kept between substeps. Laws are named in the scene and listed in
+// contact/law_registry.cpp; adding one is one new file plus one row there.
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "contact/features.hpp"
 
 namespace porefrac::dem {
 
-struct ContactLaw {
-  double kn = 0.0;    // N/m
-  double kt = 0.0;    // N/m (0: frictionless)
-  double mu = 0.0;    // friction coefficient
-  double zeta = 0.0;  // damping ratio of the normal dashpot
-  // Damping ratio of a linear spring-dashpot whose rebound over impact speed is e.
-  static double damping_ratio(double restitution);
+class ContactLaw {
+ public:
+  virtual ~ContactLaw() = default;
+  virtual std::string name() const = 0;
+  virtual std::unique_ptr<ContactLaw> clone() const = 0;
+  // Force on i at contact c, for the velocity of i relative to j at the contact point and the
+  // reduced mass m; advances the tangential spring xi over dt.
+  virtual Vec3 force(const ContactPoint& c, const Vec3& v_rel, double m, double dt,
+                     Vec3& xi) const = 0;
+  // Stiffest spring of one contact point (N/m), for the stability estimate.
+  virtual double stiffness() const = 0;
+  // Damping ratio of its dashpot, for the stability estimate.
+  virtual double damping_ratio() const = 0;
 };
 
 // Tangential spring of one contact point, kept while the point persists.
@@ -23,11 +31,6 @@ struct Spring {
   std::uint32_t key;
   Vec3 xi;  // accumulated tangential displacement, m
 };
-
-// Force on i at contact c, for the velocity of i relative to j at the contact point and the
-// reduced mass m; advances the tangential spring xi over dt (slip caps it).
-Vec3 contact_force(const ContactLaw& law, const ContactPoint& c, const Vec3& v_rel, double m,
-                   double dt, Vec3& xi);
 
 // Velocity of body i's material point at p.
 inline Vec3 point_velocity(const Bodies& b, std::size_t i, const Vec3& p) {

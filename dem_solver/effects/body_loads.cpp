@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model.hpp"
+
 namespace porefrac::dem {
 
 double effective_mass(const Bodies& b, std::size_t i) {
@@ -52,6 +54,26 @@ void GlobalDampingEffect::add(const Bodies& b, Loads& loads, const Substep&) {
     loads.force[i] -= rate_ * b.mass[i] * b.v[i];
     loads.torque[i] -= rate_ * b.angular_momentum(i);
   }
+}
+
+EffectBuilder read_gravity(const scene::TableReader&, const scene::RunScene& run) {
+  const Vec3 g(run.domain.gravity.data());
+  return [g](Model&) { return std::make_unique<GravityEffect>(g); };
+}
+
+EffectBuilder read_buoyancy(const scene::TableReader&, const scene::RunScene& run) {
+  const Vec3 g(run.domain.gravity.data());
+  const double rho_f = run.fluid_properties->density;
+  return [g, rho_f](Model&) { return std::make_unique<BuoyancyEffect>(g, rho_f); };
+}
+
+EffectBuilder read_hydrodynamics(const scene::TableReader&, const scene::RunScene&) {
+  return [](Model& m) { return std::make_unique<HydrodynamicEffect>(m.hydro); };
+}
+
+EffectBuilder read_global_damping(const scene::TableReader& t, const scene::RunScene&) {
+  const double rate = t.positive("damping");
+  return [rate](Model&) { return std::make_unique<GlobalDampingEffect>(rate); };
 }
 
 }  // namespace porefrac::dem

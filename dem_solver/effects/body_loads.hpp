@@ -50,4 +50,11 @@ class GlobalDampingEffect final : public Effect {
   double rate_;
 };
 
+// Readers for effects/registry.cpp. gravity and buoyancy use domain.gravity (buoyancy also
+// the fluid's density); global_damping reads `damping` (1/s, > 0).
+EffectBuilder read_gravity(const scene::TableReader& t, const scene::RunScene& run);
+EffectBuilder read_buoyancy(const scene::TableReader& t, const scene::RunScene& run);
+EffectBuilder read_hydrodynamics(const scene::TableReader& t, const scene::RunScene& run);
+EffectBuilder read_global_damping(const scene::TableReader& t, const scene::RunScene& run);
+
 }  // namespace porefrac::dem

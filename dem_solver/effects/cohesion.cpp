@@ -3,8 +3,82 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "bonds/weibull.hpp"
+#include "model.hpp"
 
 namespace porefrac::dem {
+namespace {
+
+struct BondSpec {
+  BondMaterial material;
+  double threshold = 0.0;         // eps_th^0
+  bool threshold_is_mean = true;  // else the Weibull scale
+  double shape = 0.0;             // Weibull m; 0: every bond gets eps_th^0
+  double max_gap = -1.0;          // m; < 0: R_a + R_b
+};
+
+BondSpec read_bonds(const scene::TableReader& b) {
+  BondSpec s;
+  s.material = {b.positive("normal_modulus"), b.positive("tangential_modulus")};
+  s.threshold = b.positive("threshold");
+  const std::string meaning = b.string("threshold_is");
+  if (meaning != "mean" && meaning != "scale")
+    b.fail("threshold_is", "must be \"mean\" or \"scale\"");
+  s.threshold_is_mean = meaning == "mean";
+  if (b.has("weibull_shape") && b.has("heterogeneity"))
+    b.fail("heterogeneity", "give weibull_shape or heterogeneity, not both");
+  if (b.has("weibull_shape")) s.shape = b.positive("weibull_shape");
+  if (b.has("heterogeneity")) {
+    try {
+      s.shape = weibull_shape_for_cv(b.positive("heterogeneity"));
+    } catch (const std::invalid_argument&) {
+      b.fail("heterogeneity", "no Weibull shape in [0.05, 1e4] has this h_s");
+    }
+  }
+  s.max_gap = b.has("max_gap") ? b.positive("max_gap") : -1.0;
+  b.reject_unknown();
+  return s;
+}
+
+// Draws every bond's threshold (seed eq. 18) and logs the realized mean and spread.
+void assign_thresholds(const BondSpec& spec, std::uint64_t seed, Model& m) {
+  Bonds& bonds = m.bonds;
+  const double shape = spec.shape;
+  std::ostringstream os;
+  if (shape > 0.0) {
+    const double scale =
+        spec.threshold_is_mean ? spec.threshold / std::tgamma(1.0 + 1.0 / shape) : spec.threshold;
+    bonds.threshold = weibull_samples(bonds.size(), scale, shape, seed);
+    os << "solid: bond thresholds Weibull m = " << shape << " (h_s = " << weibull_cv(shape)
+       << "), scale " << scale << ", expected mean " << weibull_mean(scale, shape);
+  } else {
+    bonds.threshold.assign(bonds.size(), spec.threshold);
+    os << "solid: bond thresholds uniform " << spec.threshold;
+  }
+  double mean = 0.0, var = 0.0;
+  for (double t : bonds.threshold) mean += t;
+  mean /= std::max<std::size_t>(1, bonds.size());
+  for (double t : bonds.threshold) var += (t - mean) * (t - mean);
+  var /= std::max<std::size_t>(1, bonds.size() > 1 ? bonds.size() - 1 : 1);
+  os << "; realized mean " << mean << ", coefficient of variation "
+     << (mean > 0.0 ? std::sqrt(var) / mean : 0.0) << " over " << bonds.size() << " bonds";
+  m.log.push_back(os.str());
+}
+
+}  // namespace
+
+EffectBuilder read_cohesion(const scene::TableReader& solid, const scene::RunScene& run) {
+  const BondSpec spec = read_bonds(solid.table("bonds"));
+  const std::uint64_t seed = run.run.seed;
+  return [spec, seed](Model& m) {
+    m.bonds = find_bonds(m.bodies, spec.max_gap);
+    assign_thresholds(spec, seed, m);
+    return std::make_unique<CohesionEffect>(m.bonds, spec.material);
+  };
+}
 
 CohesionEffect::CohesionEffect(Bonds& bonds, const BondMaterial& material)
     : bonds_(bonds), mat_(material) {}

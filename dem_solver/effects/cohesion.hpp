@@ -28,4 +28,8 @@ class CohesionEffect final : public Effect {
   std::vector<char> breaks_;
 };
 
+// Reader for effects/registry.cpp: [solid.bonds] (moduli, threshold and its meaning, Weibull
+// shape or heterogeneity, max_gap). Its builder finds the bonds and draws their thresholds.
+EffectBuilder read_cohesion(const scene::TableReader& t, const scene::RunScene& run);
+
 }  // namespace porefrac::dem

@@ -1,12 +1,16 @@
 #pragma once
 // One physical effect on the particles. Effects are named in the scene's solid.effects and
-// built by make_effects() (model.cpp); adding one is a new file plus one line in the factory.
-// An effect may keep interaction state (contact springs, bonds) between substeps.
+// listed in effects/registry.cpp; adding one is one new file (the effect and the function that
+// reads its keys) plus one row there. An effect may keep interaction state (contact springs,
+// bonds) between substeps.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "body.hpp"
+#include "run/run_scene.hpp"
+#include "run/toml_reader.hpp"
 
 namespace porefrac::dem {
 
@@ -36,6 +40,13 @@ class Effect {
   // Any other limit on the substep (s); kNoLimit when it imposes none.
   virtual double critical_dt(const Bodies&) const { return kNoLimit; }
 };
+
+struct Model;
+// Makes an effect once the bodies exist (it may add to the model: bonds, say).
+using EffectBuilder = std::function<std::unique_ptr<Effect>(Model&)>;
+// Reads and validates an effect's keys in the [solid] table t at scene load (so --check sees
+// them) and returns its builder.
+using EffectReader = EffectBuilder (*)(const scene::TableReader& t, const scene::RunScene& run);
 
 // Smallest mass an interaction sees on body i: the mass, or I_min / r^2 for an off-centre load
 // at the bounding radius (rotational stiffness), whichever is smaller.

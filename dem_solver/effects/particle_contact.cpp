@@ -3,10 +3,13 @@
 
 #include <algorithm>
 
+#include "contact/law_registry.hpp"
+#include "model.hpp"
+
 namespace porefrac::dem {
 
 ParticleContactEffect::ParticleContactEffect(const ContactLaw& law, double skin)
-    : law_(law), list_(skin) {}
+    : law_(law.clone()), list_(skin) {}
 
 void ParticleContactEffect::rebuild(const Bodies& b) {
   const auto old_pairs = list_.pairs();
@@ -44,7 +47,7 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
     for (const auto& c : points) {
       Vec3 xi = find_spring(springs_[p], c.key);
       const Vec3 v_rel = point_velocity(b, i, c.point) - point_velocity(b, j, c.point);
-      const Vec3 f = contact_force(law_, c, v_rel, m, step.dt, xi);
+      const Vec3 f = law_->force(c, v_rel, m, step.dt, xi);
       force_[p] += f;
       torque_i_[p] += (c.point - b.x[i]).cross(f);
       torque_j_[p] -= (c.point - b.x[j]).cross(f);
@@ -69,7 +72,7 @@ void ParticleContactEffect::add_stiffness(const Bodies& b, std::vector<double>& 
   w.update(touch);
   NeighborList list(0.0);
   list.build(touch);
-  const double spring = std::max(law_.kn, law_.kt);
+  const double spring = law_->stiffness();
   std::vector<double> touching(b.size(), 0.0);
   std::vector<ContactPoint> points;
   for (const auto& [i, j] : list.pairs()) {
@@ -85,6 +88,21 @@ std::size_t ParticleContactEffect::active_points() const {
   std::size_t n = 0;
   for (const auto& s : springs_) n += s.size();
   return n;
+}
+
+EffectBuilder read_particle_contact(const scene::TableReader& solid, const scene::RunScene&) {
+  // A tenth of the smallest bounding radius: rebuilds stay rare, lists stay short.
+  constexpr double kDefaultSkinFraction = 0.1;
+  const scene::TableReader c = solid.table("contact");
+  std::shared_ptr<const ContactLaw> law = read_contact_law(c, kParticleLawKeys);
+  const double skin = c.has("skin") ? c.positive("skin") : -1.0;
+  c.reject_unknown();
+  return [law, skin](Model& m) {
+    double bmin = 1e300;
+    for (double r : m.bodies.bound) bmin = std::min(bmin, r);
+    return std::make_unique<ParticleContactEffect>(*law,
+                                                   skin > 0.0 ? skin : kDefaultSkinFraction * bmin);
+  };
 }
 
 }  // namespace porefrac::dem

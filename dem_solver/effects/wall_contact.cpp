@@ -3,6 +3,9 @@
 
 #include <algorithm>
 
+#include "contact/law_registry.hpp"
+#include "run/faces.hpp"
+
 namespace porefrac::dem {
 
 std::vector<Wall> box_walls(const Vec3& size) {
@@ -16,7 +19,7 @@ std::vector<Wall> box_walls(const Vec3& size) {
 }
 
 WallContactEffect::WallContactEffect(std::vector<Wall> walls, const ContactLaw& law)
-    : walls_(std::move(walls)), law_(law) {}
+    : walls_(std::move(walls)), law_(law.clone()) {}
 
 void WallContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
   world_.update(b);
@@ -35,7 +38,7 @@ void WallContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) 
     const double m = b.mass[i];
     for (const auto& c : points) {
       Vec3 xi = find_spring(springs_[i], c.key);
-      const Vec3 fc = contact_force(law_, c, point_velocity(b, i, c.point), m, step.dt, xi);
+      const Vec3 fc = law_->force(c, point_velocity(b, i, c.point), m, step.dt, xi);
       f += fc;
       t += (c.point - b.x[i]).cross(fc);
       next.push_back({c.key, xi});
@@ -52,7 +55,7 @@ void WallContactEffect::add_stiffness(const Bodies& b, std::vector<double>& k) c
   const Bodies touch = widened(b);
   WorldShapes w;
   w.update(touch);
-  const double spring = std::max(law_.kn, law_.kt);
+  const double spring = law_->stiffness();
   std::vector<ContactPoint> points;
   for (std::size_t i = 0; i < b.size(); ++i) {
     points.clear();
@@ -66,6 +69,23 @@ std::size_t WallContactEffect::active_points() const {
   std::size_t n = 0;
   for (const auto& s : springs_) n += s.size();
   return n;
+}
+
+EffectBuilder read_wall_contact(const scene::TableReader& t, const scene::RunScene& run) {
+  std::shared_ptr<const ContactLaw> law = read_contact_law(t, kWallLawKeys);
+  const std::vector<Wall> all = box_walls(Vec3(run.domain.size.data()));
+  std::vector<Wall> walls;
+  if (!t.has("walls")) {
+    walls = all;
+  } else {
+    const std::set<std::string> names = t.string_set("walls");
+    for (const auto& n : names)
+      if (!scene::face_index(n))
+        t.fail("walls", "unknown entry '" + n + "' (faces: " + scene::kFaceList + ")");
+    for (int k = 0; k < scene::kFaces; ++k)
+      if (names.count(scene::kFaceNames[k])) walls.push_back(all[k]);
+  }
+  return [law, walls](Model&) { return std::make_unique<WallContactEffect>(walls, *law); };
 }
 
 }  // namespace porefrac::dem

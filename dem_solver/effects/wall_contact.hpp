@@ -15,15 +15,20 @@ class WallContactEffect final : public Effect {
   std::string name() const override { return "wall_contact"; }
   void add(const Bodies& b, Loads& loads, const Substep& step) override;
   void add_stiffness(const Bodies& b, std::vector<double>& k) const override;
-  double damping_ratio() const override { return law_.zeta; }
+  double damping_ratio() const override { return law_->damping_ratio(); }
   // Contact points of the last substep (for tests and diagnostics).
   std::size_t active_points() const;
 
  private:
   std::vector<Wall> walls_;
-  ContactLaw law_;
+  std::unique_ptr<ContactLaw> law_;
   WorldShapes world_;
   std::vector<std::vector<Spring>> springs_;  // per body, sorted by key
 };
+
+// Reader for effects/registry.cpp: the wall law (wall_law, default linear_spring, with
+// wall_stiffness, wall_tangential_stiffness, wall_friction, restitution) and `walls`, the box
+// faces that are walls (default all six).
+EffectBuilder read_wall_contact(const scene::TableReader& t, const scene::RunScene& run);
 
 }  // namespace porefrac::dem

@@ -6,10 +6,12 @@
 #include <iostream>
 #include <numbers>
 
+#include "effects/registry.hpp"
 #include "messages_out.hpp"
 #include "model.hpp"
 #include "particle_writer.hpp"
 #include "run/solver_main.hpp"
+#include "transport/process_endpoint.hpp"
 #include "transport/solver_session.hpp"
 
 namespace {
@@ -65,10 +67,9 @@ Path prepare(const std::string& file) {
 
 int run(const Path& path, const process::ProcessOptions& options) {
   const SolidScene& scene = path.scene;
-  transport::Endpoint ep(
-      {options.lcm_url, options.run_id, "solid", options.fault_drop, scene.run.seed * 2 + 1});
-  const double stall = options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout;
-  transport::SolverSession session(ep, "solid", stall);
+  transport::Endpoint ep(transport::process_endpoint(options, "solid", scene.run.seed));
+  transport::SolverSession session(ep, "solid",
+                                   transport::stall_timeout(options, scene.run.stall_timeout));
   const bool coupled = scene.solid.effects.count(dem::kHydrodynamics) > 0;
   if (coupled) ep.listen<porefrac::hydro_t>(ch::kHydro);
   Bodies bodies = path.start;

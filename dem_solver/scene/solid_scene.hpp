@@ -13,5 +13,7 @@ struct SolidScene : scene::RunScene {
 // Reads and validates; throws scene::SceneError naming the file and key (also when the
 // scene has no [solid] table: `program` needs one).
 SolidScene load_solid_scene(const std::string& file, const std::string& program);
+// The same for a scene given as TOML text (benchmarks, tests); `name` stands for the file.
+SolidScene solid_scene_from_text(const std::string& text, const std::string& name);
 
 }  // namespace porefrac::dem

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "run/faces.hpp"
+#include "effects/registry.hpp"
 #include "run/units.hpp"
 
 namespace porefrac::dem {
@@ -12,7 +12,6 @@ namespace {
 using scene::TableReader;
 
 const std::set<std::string> kFixable{"x", "y", "z", "rotation", "all"};
-const std::set<std::string> kWalls(scene::kFaceNames.begin(), scene::kFaceNames.end());
 constexpr std::int64_t kMaxGridCells = 100000;
 
 void check_inside(const TableReader& t, const SphereSpec& s, const scene::DomainSpec& d) {
@@ -55,38 +54,6 @@ std::vector<Spec> read_list(const TableReader& t, const std::string& key, Read r
   return out;
 }
 
-ContactSpec read_contact(const TableReader& c) {
-  ContactSpec s;
-  s.normal_stiffness = c.positive("normal_stiffness");
-  s.tangential_stiffness = c.number("tangential_stiffness", 0.0);
-  if (s.tangential_stiffness < 0.0) c.fail("tangential_stiffness", "must be >= 0");
-  s.friction = c.number("friction", 0.0);
-  if (s.friction < 0.0) c.fail("friction", "must be >= 0");
-  s.restitution = c.number("restitution", 1.0);
-  if (s.restitution <= 0.0 || s.restitution > 1.0) c.fail("restitution", "must be in (0, 1]");
-  s.skin = c.has("skin") ? c.positive("skin") : -1.0;
-  c.reject_unknown();
-  return s;
-}
-
-BondSpec read_bonds(const TableReader& b) {
-  BondSpec s;
-  s.normal_modulus = b.positive("normal_modulus");
-  s.tangential_modulus = b.positive("tangential_modulus");
-  s.threshold = b.positive("threshold");
-  const std::string meaning = b.string("threshold_is");
-  if (meaning != "mean" && meaning != "scale")
-    b.fail("threshold_is", "must be \"mean\" or \"scale\"");
-  s.threshold_is_mean = meaning == "mean";
-  if (b.has("weibull_shape") && b.has("heterogeneity"))
-    b.fail("heterogeneity", "give weibull_shape or heterogeneity, not both");
-  if (b.has("weibull_shape")) s.weibull_shape = b.positive("weibull_shape");
-  if (b.has("heterogeneity")) s.heterogeneity = b.positive("heterogeneity");
-  s.max_gap = b.has("max_gap") ? b.positive("max_gap") : -1.0;
-  b.reject_unknown();
-  return s;
-}
-
 }  // namespace
 
 static MotionSpec read_motion(const TableReader& m) {
@@ -116,31 +83,21 @@ double expected_particle_speed(const scene::RunScene& run, const SolidSpec& soli
   return u;
 }
 
-SolidSpec read_solid(const TableReader& t, const scene::DomainSpec& domain, bool has_fluid) {
+SolidSpec read_solid(const TableReader& t, const scene::RunScene& run) {
+  const scene::DomainSpec& domain = run.domain;
   SolidSpec s;
   s.effects = t.string_set("effects");
   for (const auto& e : s.effects) {
-    if (!known_solid_effects().count(e)) t.fail("effects", "unknown effect '" + e + "'");
-    if ((e == "buoyancy" || e == "hydrodynamics") && !has_fluid)
-      t.fail("effects", "'" + e + "' needs a [fluid] table");
+    const EffectRow* row = find_effect(e);
+    if (!row) t.fail("effects", "unknown effect '" + e + "' (known: " + effect_names() + ")");
+    if (row->needs_fluid && !run.has_fluid) t.fail("effects", "'" + e + "' needs a [fluid] table");
   }
+  for (const auto& row : effect_registry())
+    if (s.effects.count(row.name)) s.builders.push_back(row.read(t, run));
   const std::int64_t sub = t.integer("substeps", 1);
   if (sub < 1 || sub > 100000) t.fail("substeps", "must be in 1..100000");
   s.substeps = static_cast<int>(sub);
-  s.wall_stiffness = t.number("wall_stiffness", 0.0);
-  if (s.effects.count("wall_contact") && s.wall_stiffness <= 0.0)
-    t.fail("wall_stiffness", "must be > 0 when wall_contact is enabled");
-  s.restitution = t.number("restitution", 1.0);
-  if (s.restitution <= 0.0 || s.restitution > 1.0) t.fail("restitution", "must be in (0, 1]");
-  s.wall_tangential_stiffness = t.number("wall_tangential_stiffness", 0.0);
-  if (s.wall_tangential_stiffness < 0.0) t.fail("wall_tangential_stiffness", "must be >= 0");
-  s.wall_friction = t.number("wall_friction", 0.0);
-  if (s.wall_friction < 0.0) t.fail("wall_friction", "must be >= 0");
-  s.walls = optional_set(t, "walls", kWalls, kWalls);
-  if (s.effects.count("global_damping")) s.damping = t.positive("damping");
   s.max_initial_overlap = t.has("max_initial_overlap") ? t.positive("max_initial_overlap") : -1.0;
-  if (s.effects.count("particle_contact")) s.contact = read_contact(t.table("contact"));
-  if (s.effects.count("cohesion")) s.bonds = read_bonds(t.table("bonds"));
 
   s.spheres = read_list<SphereSpec>(t, "spheres", [&](const TableReader& e, SphereSpec& sp) {
     sp.position = e.vec3("position");

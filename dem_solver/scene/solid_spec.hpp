@@ -1,10 +1,12 @@
 #pragma once
-// The [solid] table: particles, walls, contact and bond laws, and the solid-side effects.
+// The [solid] table: particles, substeps and the effects (each effect reads its own keys,
+// see effects/registry.hpp).
 // Geometry that needs the DEM (convexity, overlaps, stability) is checked by the solid process.
 #include <set>
 #include <string>
 #include <vector>
 
+#include "effects/effect.hpp"
 #include "run/run_scene.hpp"
 #include "run/toml_reader.hpp"
 
@@ -43,24 +45,6 @@ struct PrismGridSpec : ParticleCommon {
   bool fix_left_x = false;  // the seed's symmetric boundary: x fixed at the left edge
 };
 
-struct ContactSpec {
-  double normal_stiffness = 0.0;      // K_n, N/m
-  double tangential_stiffness = 0.0;  // K_t, N/m
-  double friction = 0.0;              // mu
-  double restitution = 1.0;
-  double skin = -1.0;  // Verlet skin, m (< 0: a tenth of the smallest bounding radius)
-};
-
-struct BondSpec {
-  double normal_modulus = 0.0;      // M_n, Pa
-  double tangential_modulus = 0.0;  // M_t, Pa
-  double threshold = 0.0;           // eps_th^0
-  bool threshold_is_mean = true;    // else the Weibull scale
-  double weibull_shape = 0.0;       // m; 0 (and no heterogeneity): every bond gets eps_th^0
-  double heterogeneity = 0.0;       // h_s (eq. 19, erratum); the DEM turns it into m
-  double max_gap = -1.0;            // m; < 0: R_a + R_b
-};
-
 // Prescribed motion, for the prescribed-motion solid solver (porefrac_prescribed).
 struct MotionSpec {
   std::string kind;         // empty (the DEM computes the motion), fixed, velocity, oscillation
@@ -69,39 +53,22 @@ struct MotionSpec {
 };
 
 struct SolidSpec {
-  std::set<std::string> effects;  // see known_solid_effects()
+  std::set<std::string> effects;  // names from effects/registry.cpp
+  // The effects' builders, in the registry's (force-sum) order; each read its own keys.
+  std::vector<EffectBuilder> builders;
   int substeps = 1;
-  double wall_stiffness = 0.0;  // N/m, linear normal spring (seed eq. 11)
-  double restitution = 1.0;     // normal restitution against walls (1: no damping)
-  double wall_tangential_stiffness = 0.0;
-  double wall_friction = 0.0;
-  std::set<std::string> walls;        // box faces that are walls (scene::kFaceNames)
-  double damping = 0.0;               // global damping rate, 1/s
   double max_initial_overlap = -1.0;  // m; < 0: 1 % of the smallest radius
   std::vector<SphereSpec> spheres;
   std::vector<PrismSpec> prisms;
   std::vector<BoxSpec> boxes;
   std::vector<PrismGridSpec> prism_grids;
-  ContactSpec contact;
-  BondSpec bonds;
   MotionSpec motion;
 };
-
-// Effect names the solid process's own code refers to.
-inline constexpr const char* kHydrodynamics = "hydrodynamics";
-inline constexpr const char* kCohesion = "cohesion";
-
-inline const std::set<std::string>& known_solid_effects() {
-  static const std::set<std::string> k{"gravity",       "buoyancy",         kHydrodynamics,
-                                       "wall_contact",  "particle_contact", kCohesion,
-                                       "global_damping"};
-  return k;
-}
 
 // Largest particle speed to expect, m/s: the initial speeds and, with a fluid, each sphere's
 // unbounded Stokes terminal speed (an upper estimate at small Re). For the fluid's Mach check.
 double expected_particle_speed(const scene::RunScene& run, const SolidSpec& solid);
 
-SolidSpec read_solid(const scene::TableReader& t, const scene::DomainSpec& domain, bool has_fluid);
+SolidSpec read_solid(const scene::TableReader& t, const scene::RunScene& run);
 
 }  // namespace porefrac::dem

@@ -7,6 +7,7 @@
 
 #include "run/run_scene.hpp"
 #include "run/solver_main.hpp"
+#include "transport/process_endpoint.hpp"
 #include "transport/solver_session.hpp"
 
 namespace {
@@ -55,10 +56,9 @@ scene::RunScene load(const std::string& file) {
 
 int run(const scene::RunScene& scene, const process::ProcessOptions& options) {
   const double mu = scene.fluid_properties->density * scene.fluid_properties->viscosity;
-  transport::Endpoint ep(
-      {options.lcm_url, options.run_id, "fluid", options.fault_drop, scene.run.seed * 2 + 2});
-  const double stall = options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout;
-  transport::SolverSession session(ep, "fluid", stall);
+  transport::Endpoint ep(transport::process_endpoint(options, "fluid", scene.run.seed));
+  transport::SolverSession session(ep, "fluid",
+                                   transport::stall_timeout(options, scene.run.stall_timeout));
   ep.listen<porefrac::shapes_t>(ch::kShapes);
   ep.listen<porefrac::kinematics_t>(ch::kKinematics);
   const auto shapes = session.await<porefrac::shapes_t>(ch::kShapes, ch::kOnce);

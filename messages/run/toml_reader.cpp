@@ -4,13 +4,26 @@
 
 namespace porefrac::scene {
 
-toml::table parse_scene_file(const std::string& file) {
+namespace {
+
+template <class Parse>
+toml::table parse_or_fail(const std::string& name, Parse parse) {
   try {
-    return toml::parse_file(file);
+    return parse();
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
-    throw SceneError(file + ":" + std::to_string(where.line) + ": " + std::string(e.description()));
+    throw SceneError(name + ":" + std::to_string(where.line) + ": " + std::string(e.description()));
   }
+}
+
+}  // namespace
+
+toml::table parse_scene_file(const std::string& file) {
+  return parse_or_fail(file, [&] { return toml::parse_file(file); });
+}
+
+toml::table parse_scene_text(const std::string& text, const std::string& name) {
+  return parse_or_fail(name, [&] { return toml::parse(text, name); });
 }
 
 TableReader::TableReader(const toml::table& table, std::string path, std::string file)

@@ -17,6 +17,8 @@ struct SceneError : std::runtime_error {
 
 // Parses a scene file; a syntax error is a SceneError naming the file and line.
 toml::table parse_scene_file(const std::string& file);
+// The same for a scene given as text (tests, benchmarks); `name` stands for the file.
+toml::table parse_scene_text(const std::string& text, const std::string& name);
 
 class TableReader {
  public:

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "contact/linear_spring.hpp"
 #include "dem_helpers.hpp"
 #include "effects/body_loads.hpp"
 #include "effects/particle_contact.hpp"
@@ -23,7 +24,7 @@ std::pair<double, double> wall_bounce(double restitution) {
   test::Sim s;
   s.b.add_sphere(0, r, 1000.0, Vec3(0.5, 0.5, r + 1e-6), Vec3(0, 0, -0.5), Vec3::Zero());
   s.effects.push_back(std::make_unique<WallContactEffect>(
-      box_walls(Vec3(1, 1, 1)), ContactLaw{k, 0.0, 0.0, ContactLaw::damping_ratio(restitution)}));
+      box_walls(Vec3(1, 1, 1)), LinearSpring{k, 0.0, 0.0, LinearSpring::damping_for(restitution)}));
   const double dt = 1e-3 * std::sqrt(s.b.mass[0] / k);
   double t_contact = 0.0;
   for (int i = 0; i < 1000000; ++i) {
@@ -41,7 +42,7 @@ std::tuple<double, double, double> pair_bounce(double restitution) {
   s.b.add_sphere(0, 0.01, 1000.0, Vec3(0.0, 0, 0), Vec3(0.3, 0, 0), Vec3::Zero());
   s.b.add_sphere(1, 0.015, 2000.0, Vec3(0.0251, 0, 0), Vec3(-0.2, 0, 0), Vec3::Zero());
   s.effects.push_back(std::make_unique<ParticleContactEffect>(
-      ContactLaw{k, 0.0, 0.0, ContactLaw::damping_ratio(restitution)}, 1e-3));
+      LinearSpring{k, 0.0, 0.0, LinearSpring::damping_for(restitution)}, 1e-3));
   const double m = s.b.mass[0] * s.b.mass[1] / (s.b.mass[0] + s.b.mass[1]);
   const double dt = 1e-3 * std::sqrt(m / k);
   double t_contact = 0.0;
@@ -60,7 +61,7 @@ TEST(DemCollision, WallContactDurationAndRestitution) {
   Bodies b;
   b.add_sphere(0, 0.01, 1000.0, Vec3::Zero(), Vec3::Zero(), Vec3::Zero());
   const double k = 1e4, e = 0.5;
-  const double zeta = ContactLaw::damping_ratio(e);
+  const double zeta = LinearSpring::damping_for(e);
   const auto [t_elastic, e_elastic] = wall_bounce(1.0);
   EXPECT_NEAR(t_elastic / (kPi * std::sqrt(b.mass[0] / k)), 1.0, 0.005);
   EXPECT_NEAR(e_elastic, 1.0, 0.005);
@@ -81,7 +82,7 @@ TEST(DemCollision, TwoSpheresContactDurationAndRestitution) {
   EXPECT_NEAR(t1 / (kPi * std::sqrt(m / 2e4)), 1.0, 0.005);
   EXPECT_NEAR(e1, 1.0, 0.005);
   const auto [t2, e2, m2] = pair_bounce(0.7);
-  const double zeta = ContactLaw::damping_ratio(0.7);
+  const double zeta = LinearSpring::damping_for(0.7);
   std::printf(
       "pair: contact time / analytic = %.6f (e = 1), %.6f (e = 0.7); restitution %.6f, "
       "%.6f / 0.7\n",
@@ -103,7 +104,7 @@ TEST(DemCollision, ElasticGasConservesEnergyOverManyCollisions) {
         s.b.add_sphere(id++, r, 1000.0, Vec3(0.02 + 0.04 * i, 0.02 + 0.04 * j, 0.02 + 0.04 * l), v,
                        Vec3::Zero());
       }
-  const ContactLaw law{k, 0.0, 0.0, 0.0};
+  const LinearSpring law{k, 0.0, 0.0, 0.0};
   auto* wall = new WallContactEffect(box_walls(Vec3::Constant(L)), law);
   s.effects.emplace_back(wall);
   auto* contact = new ParticleContactEffect(law, 0.002);
@@ -144,7 +145,7 @@ std::pair<double, double> incline(double theta, double mu) {
   s.effects.push_back(std::make_unique<GravityEffect>(grav));
   const double kn = 1e5;
   s.effects.push_back(std::make_unique<WallContactEffect>(
-      box_walls(Vec3(1, 1, 1)), ContactLaw{kn, 0.7 * kn, mu, ContactLaw::damping_ratio(0.3)}));
+      box_walls(Vec3(1, 1, 1)), LinearSpring{kn, 0.7 * kn, mu, LinearSpring::damping_for(0.3)}));
   const double dt = 0.02 * std::sqrt(s.b.mass[0] / kn);
   const double t0 = 0.05, t1 = 0.15;
   double v0 = 0.0, x_start = 0.0;

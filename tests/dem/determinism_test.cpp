@@ -14,32 +14,42 @@ namespace {
 
 // A bonded sample of 2 x 20 x 16 prisms (above the serial threshold) plus a ball hitting it.
 std::unique_ptr<dem::Model> sample() {
-  dem::SolidScene s;
-  s.file = "determinism";
-  s.run.dt = 1e-5;
-  s.run.seed = 4;
-  s.domain.size = {0.05, 0.05, 0.01};
-  dem::SolidSpec solid;
-  solid.effects = {"particle_contact", "cohesion"};
-  solid.substeps = 100;
-  solid.contact = {2.1e5, 1.4e5, 0.4, 0.5, -1.0};
-  solid.bonds = {1.75e6, 1.75e6, 0.002, true, 5.0, 0.0, -1.0};
-  dem::PrismGridSpec g;
-  g.radius = 1e-4;
-  g.density = 5000.0;
-  g.origin = {0.002, 0.002, 0.001};
-  g.cell = {0.002, 0.002, 0.0048};
-  g.nx = 20;
-  g.ny = 16;
-  solid.prism_grids.push_back(g);
-  dem::SphereSpec ball;
-  ball.radius = 0.002;
-  ball.density = 7800.0;
-  ball.position = {0.02, 0.0365, 0.0034};
-  ball.velocity = {0.0, -3.0, 0.0};
-  solid.spheres.push_back(ball);
-  s.solid = solid;
-  return dem::build_model(s);
+  return dem::build_model(dem::solid_scene_from_text(R"(
+[run]
+dt = 1e-5
+duration = 1e-5
+output_interval = 1e-5
+seed = 4
+[domain]
+size = [0.05, 0.05, 0.01]
+[solid]
+effects = ["particle_contact", "cohesion"]
+substeps = 100
+[solid.contact]
+normal_stiffness = 2.1e5
+tangential_stiffness = 1.4e5
+friction = 0.4
+restitution = 0.5
+[solid.bonds]
+normal_modulus = 1.75e6
+tangential_modulus = 1.75e6
+threshold = 0.002
+threshold_is = "mean"
+weibull_shape = 5.0
+[[solid.prism_grid]]
+radius = 1e-4
+density = 5000.0
+origin = [0.002, 0.002, 0.001]
+cell = [0.002, 0.002, 0.0048]
+nx = 20
+ny = 16
+[[solid.spheres]]
+radius = 0.002
+density = 7800.0
+position = [0.02, 0.0365, 0.0034]
+velocity = [0.0, -3.0, 0.0]
+)",
+                                                     "determinism"));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "contact/features.hpp"
+#include "contact/linear_spring.hpp"
 #include "dem_helpers.hpp"
 #include "effects/particle_contact.hpp"
 
@@ -40,7 +41,7 @@ Result evaluate(const Bodies& b) {
   WorldShapes w;
   w.update(b);
   pair_contacts(b, w, 0, 1, r.points);
-  ParticleContactEffect effect(ContactLaw{kKn, 0.0, 0.0, 0.0}, 0.01);
+  ParticleContactEffect effect(LinearSpring{kKn, 0.0, 0.0, 0.0}, 0.01);
   r.loads.reset(2);
   effect.add(b, r.loads, {0.0, 1e-6});
   return r;

@@ -22,7 +22,7 @@ std::string edit(const std::string& from, const std::string& to) {
 TEST(SolidScene, GoodSceneLoads) {
   const auto s = load_solid_scene(write_scene(kGoodScene), "test");
   ASSERT_EQ(s.solid.spheres.size(), 1u);
-  EXPECT_EQ(s.solid.walls.size(), 6u);
+  EXPECT_EQ(s.solid.builders.size(), 4u);  // one per effect
   ASSERT_TRUE(s.fluid_properties);
 }
 

@@ -1,0 +1,36 @@
+#pragma once
+// Linear spring contact law of seed eq. (11): normal spring K_n with an optional dashpot set
+// by the normal restitution coefficient, tangential spring K_t with history, Coulomb cap
+// |F_t| <= mu |F_n|.
+#include <algorithm>
+
+#include "contact/contact_law.hpp"
+#include "contact/law_keys.hpp"
+
+namespace porefrac::dem {
+
+class LinearSpring final : public ContactLaw {
+ public:
+  LinearSpring(double kn, double kt, double mu, double zeta) : kn(kn), kt(kt), mu(mu), zeta(zeta) {}
+  // Damping ratio of a linear spring-dashpot whose rebound over impact speed is e.
+  static double damping_for(double restitution);
+  // Reads normal_stiffness (> 0), tangential_stiffness, friction (>= 0, default 0) and
+  // restitution (in (0, 1], default 1) under the names `keys` gives them.
+  static std::unique_ptr<ContactLaw> read(const scene::TableReader& t, const LawKeys& keys);
+
+  std::string name() const override { return "linear_spring"; }
+  std::unique_ptr<ContactLaw> clone() const override {
+    return std::make_unique<LinearSpring>(*this);
+  }
+  Vec3 force(const ContactPoint& c, const Vec3& v_rel, double m, double dt,
+             Vec3& xi) const override;
+  double stiffness() const override { return std::max(kn, kt); }
+  double damping_ratio() const override { return zeta; }
+
+  double kn;    // N/m
+  double kt;    // N/m (0: frictionless)
+  double mu;    // friction coefficient
+  double zeta;  // damping ratio of the normal dashpot
+};
+
+}  // namespace porefrac::dem
