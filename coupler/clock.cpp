@@ -103,12 +103,20 @@ void LockStepClock::gather_done(std::int64_t n, double timeout_s) {
 void LockStepClock::collect_failures(std::int64_t n) {
   auto it = last_done_.find("solid");
   if (it == last_done_.end() || it->second.n_failures == 0) return;
+  const std::int32_t announced = it->second.n_failures;
+  porefrac::failure_t f;
   try {
-    failures_.append(n, ep_.await<porefrac::failure_t>(ch::kFailure, n, stall_timeout_));
+    f = ep_.await<porefrac::failure_t>(ch::kFailure, n, stall_timeout_);
   } catch (const transport::AwaitFailed&) {
     throw PeerFailure("solid process announced bond failures for step " + std::to_string(n) +
                       " but never sent them");
   }
+  // Both messages are the solid's word: they must agree, or the log would miss events.
+  if (f.n != announced)
+    throw PeerFailure("solid process announced " + std::to_string(announced) +
+                      " bond failures for step " + std::to_string(n) + " but sent " +
+                      std::to_string(f.n));
+  failures_.append(n, f);
 }
 
 void LockStepClock::report_progress(std::int64_t n, bool force) {

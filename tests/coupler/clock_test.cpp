@@ -212,6 +212,17 @@ TEST(LockStepClock, LogsTheFailuresAnnouncedInDone) {
   }
 }
 
+TEST(LockStepClock, FailureCountDisagreeingWithDoneEndsTheRun) {
+  test::TempDir dir;
+  auto solid = plan("solid");
+  solid.failures[2] = {event(4, 0, 1, 2.5 * kDt, failure_event_t::TENSILE)};
+  solid.announce_extra_failures = 1;
+  const auto o = run_clock(tiny_scene(6), dir.str(), 299, {solid, plan("fluid")});
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.summary.find("announced 2 bond failures for step 2 but sent 1"), std::string::npos)
+      << o.summary;
+}
+
 TEST(LockStepClock, BlowupEndsTheRunAsAFailureWithItsDetail) {
   test::TempDir dir;
   auto fluid = plan("fluid");

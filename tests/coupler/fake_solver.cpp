@@ -107,7 +107,8 @@ void FakeSolver::run() {
       f.n = static_cast<std::int32_t>(f.events.size());
       if (f.n > 0 && plan_.failures_after_done_ms < 0) ep.publish(ch::kFailure, f);
       if (n == plan_.withhold_done_step) result_.saw_resend = await_done_request(plan_, n, 5.0);
-      session.done(n, fake_checksum(plan_.role, n), f.n);
+      session.done(n, fake_checksum(plan_.role, n),
+                   f.n > 0 ? f.n + plan_.announce_extra_failures : 0);
       if (f.n > 0 && plan_.failures_after_done_ms >= 0) {
         sleep_ms(plan_.failures_after_done_ms);
         ep.publish(ch::kFailure, f);

@@ -34,6 +34,7 @@ struct FakeSolverPlan {
   int hello_pid = 0;                          // pid announced in HELLO (0: this process)
   std::map<std::int64_t, std::vector<failure_event_t>> failures;  // per step
   int failures_after_done_ms = -1;  // >= 0: publish FAILURE that long after its DONE
+  int announce_extra_failures = 0;  // DONE announces this many more events than FAILURE holds
 };
 
 std::string blowup_detail(const FakeSolverPlan& p);  // the detail a BLOWUP DONE carries
