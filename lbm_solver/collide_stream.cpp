@@ -1,19 +1,27 @@
 #include "collide_stream.hpp"
 
 #include <algorithm>
+#include <variant>
 
 namespace porefrac::lbm {
 namespace {
 
 template <class T>
 bool in_band(T rho, const T u[3]) {
-  const T uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  const T uu = dot(u, u);
   return rho > T(kMinDensity) && rho < T(kMaxDensity) && uu < T(kMaxSpeed * kMaxSpeed);
 }
 
+// The operator's constants and the body force for one update.
+template <class T, class Op>
+struct Kernel {
+  typename Op::template Rates<T> rates;
+  T accel[3];
+};
+
 // A row of cells with no solid: branch-free, vectorised along x.
-template <class T, Collision C, bool Forced>
-bool fluid_row(Grid<T>& g, std::size_t c0, const Relaxation<T>& r) {
+template <class T, class Op, bool Forced>
+bool fluid_row(Grid<T>& g, std::size_t c0, const Kernel<T, Op>& r) {
   const T* __restrict src[kQ];
   T* __restrict dst[kQ];
   for (int q = 0; q < kQ; ++q) {
@@ -25,28 +33,28 @@ bool fluid_row(Grid<T>& g, std::size_t c0, const Relaxation<T>& r) {
   for (int x = 0; x < g.nx; ++x) {
     T fi[kQ], delta[kQ], rho, m[3], u[3];
     for (int q = 0; q < kQ; ++q) fi[q] = src[q][x];
-    cell_moments(fi, rho, m);
-    fluid_velocity<T, Forced>(rho, m, r, u);
+    moments(fi, rho, m);
+    fluid_velocity<T, Forced>(rho, m, r.accel, u);
     ok &= in_band(rho, u);
-    fluid_delta<T, C, Forced>(fi, rho, u, r, delta);
+    Op::template delta<T, Forced>(fi, rho, u, r.accel, r.rates, delta);
     for (int q = 0; q < kQ; ++q) dst[q][x] = fi[q] + delta[q];
   }
   return ok != 0;
 }
 
 // A row that holds partially saturated cells: cell by cell.
-template <class T, Collision C, bool Forced>
-bool mixed_row(Grid<T>& g, int j, int k, const Relaxation<T>& r, double tau, const Coverage& cov,
+template <class T, class Op, bool Forced>
+bool mixed_row(Grid<T>& g, int j, int k, const Kernel<T, Op>& r, double tau, const Coverage& cov,
                const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads) {
   bool ok = true;
   std::size_t c = g.index(0, j, k);
   for (int i = 0; i < g.nx; ++i, ++c) {
     T fi[kQ], delta[kQ], rho, m[3], u[3];
     for (int q = 0; q < kQ; ++q) fi[q] = g.f[q * g.cells + c - g.offset[q]];
-    cell_moments(fi, rho, m);
-    fluid_velocity<T, Forced>(rho, m, r, u);
+    moments(fi, rho, m);
+    fluid_velocity<T, Forced>(rho, m, r.accel, u);
     ok = ok && in_band(rho, u);
-    fluid_delta<T, C, Forced>(fi, rho, u, r, delta);
+    Op::template delta<T, Forced>(fi, rho, u, r.accel, r.rates, delta);
     const std::int32_t s = cov.slot[c];
     T out[kQ];
     if (s < 0) {
@@ -61,8 +69,8 @@ bool mixed_row(Grid<T>& g, int j, int k, const Relaxation<T>& r, double tau, con
   return ok;
 }
 
-template <class T, Collision C, bool Forced>
-bool update(Grid<T>& g, const Relaxation<T>& r, double tau, const Coverage& cov,
+template <class T, class Op, bool Forced>
+bool update(Grid<T>& g, const Kernel<T, Op>& r, double tau, const Coverage& cov,
             const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads) {
   bool healthy = true;
   const bool any_solid = !cov.links.empty();
@@ -70,8 +78,8 @@ bool update(Grid<T>& g, const Relaxation<T>& r, double tau, const Coverage& cov,
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j) {
       const bool ok = any_solid && cov.row_has_solid[j + g.ny * k]
-                          ? mixed_row<T, C, Forced>(g, j, k, r, tau, cov, p, loads)
-                          : fluid_row<T, C, Forced>(g, g.index(0, j, k), r);
+                          ? mixed_row<T, Op, Forced>(g, j, k, r, tau, cov, p, loads)
+                          : fluid_row<T, Op, Forced>(g, g.index(0, j, k), r);
       healthy = healthy && ok;
     }
   g.swap();
@@ -84,18 +92,17 @@ template <class T>
 StepResult collide_stream(Grid<T>& g, const UpdateOptions& opt, const Coverage& cov,
                           const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads) {
   loads.resize(cov.links.size());
-  Relaxation<T> r{
-      static_cast<T>(1.0 / opt.tau),
-      static_cast<T>(opt.collision == Collision::Trt ? opt.omega_minus : 1.0 / opt.tau),
-      {static_cast<T>(opt.accel[0]), static_cast<T>(opt.accel[1]), static_cast<T>(opt.accel[2])}};
   const bool forced = opt.accel[0] != 0.0 || opt.accel[1] != 0.0 || opt.accel[2] != 0.0;
-  bool ok;
-  if (opt.collision == Collision::Bgk)
-    ok = forced ? update<T, Collision::Bgk, true>(g, r, opt.tau, cov, p, loads)
-                : update<T, Collision::Bgk, false>(g, r, opt.tau, cov, p, loads);
-  else
-    ok = forced ? update<T, Collision::Trt, true>(g, r, opt.tau, cov, p, loads)
-                : update<T, Collision::Trt, false>(g, r, opt.tau, cov, p, loads);
+  // One instantiation of the kernels per operator of the registry (and with or without force).
+  const bool ok = std::visit(
+      [&]<class Op>(const Op& op) {
+        const Kernel<T, Op> r{op.template rates<T>(opt.tau),
+                              {static_cast<T>(opt.accel[0]), static_cast<T>(opt.accel[1]),
+                               static_cast<T>(opt.accel[2])}};
+        return forced ? update<T, Op, true>(g, r, opt.tau, cov, p, loads)
+                      : update<T, Op, false>(g, r, opt.tau, cov, p, loads);
+      },
+      opt.collision);
   return StepResult{ok};
 }
 

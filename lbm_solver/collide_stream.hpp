@@ -1,12 +1,12 @@
 #pragma once
 // One lattice update over the interior: pull streaming (boundaries already applied to the
-// ghost cells), then BGK or TRT collision, or the partially saturated collision of Noble &
-// Torczynski (seed eqs. 12-14) in cells that solids cover. Forces on particles are minus the
-// momentum the fluid gains there (see the erratum on eqs. 15-16 in the design notes).
+// ghost cells), then the scene's collision operator, or the partially saturated collision of
+// Noble & Torczynski (seed eqs. 12-14) in cells that solids cover. Forces on particles are minus
+// the momentum the fluid gains there (see the erratum on eqs. 15-16 in the design notes).
 #include <cstddef>
 #include <vector>
 
-#include "collision.hpp"
+#include "collision/registry.hpp"
 #include "coverage.hpp"
 #include "grid.hpp"
 #include "psm_cell.hpp"
@@ -24,9 +24,8 @@ struct StepResult {
 inline constexpr double kMinDensity = 0.5, kMaxDensity = 2.0, kMaxSpeed = 0.5;
 
 struct UpdateOptions {
-  Collision collision = Collision::Bgk;
+  Collision collision;  // default: the first operator of the registry (BGK)
   double tau = 0.8;
-  double omega_minus = 1.25;  // TRT only
   double accel[3] = {0.0, 0.0, 0.0};
 };
 

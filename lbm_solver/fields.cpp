@@ -16,12 +16,8 @@ void cell_state(const Grid<T>& g, std::size_t cell, const double accel[3], doubl
                 double u[3]) {
   double fi[kQ];
   g.gather(cell, fi);
-  rho = 0.0;
-  u[0] = u[1] = u[2] = 0.0;
-  for (int q = 0; q < kQ; ++q) {
-    rho += fi[q];
-    for (int a = 0; a < 3; ++a) u[a] += fi[q] * kE[q][a];
-  }
+  moments(fi, rho, u);
+  // Divides, where the kernel multiplies by 1/rho: the output's bits depend on it.
   for (int a = 0; a < 3; ++a) u[a] = (u[a] + 0.5 * rho * accel[a]) / rho;
 }
 
@@ -31,7 +27,6 @@ FluidFields compute_fields(const Grid<T>& g, const Coverage& cov, const double a
   const auto e = w.extent();
   const std::size_t n = static_cast<std::size_t>(e[0]) * e[1] * e[2];
   FluidFields out{std::vector<double>(n), std::vector<double>(3 * n), std::vector<double>(n, 0.0)};
-  constexpr double cs2 = 1.0 / 3.0;
   std::size_t o = 0;
   for (int k = w.lo[2]; k < w.hi[2]; k += w.stride)
     for (int j = w.lo[1]; j < w.hi[1]; j += w.stride)
@@ -39,7 +34,7 @@ FluidFields compute_fields(const Grid<T>& g, const Coverage& cov, const double a
         const std::size_t c = g.index(i, j, k);
         double rho, u[3];
         cell_state(g, c, accel, rho, u);
-        out.pressure[o] = units.to_si_pressure(cs2 * (rho - 1.0));
+        out.pressure[o] = units.to_si_pressure(gauge_pressure(rho));
         for (int a = 0; a < 3; ++a) out.velocity[3 * o + a] = units.to_si_velocity(u[a]);
         const std::int32_t s = cov.slot.empty() ? -1 : cov.slot[c];
         if (s >= 0) {

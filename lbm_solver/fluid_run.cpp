@@ -45,13 +45,11 @@ FieldWindow output_window(const FluidSpec& f) {
 void print_setup(const FluidScene& scene, const ModelSetup& s, double particle_speed, int threads) {
   const auto& f = scene.fluid;
   std::cout << "fluid: " << f.cells[0] << " x " << f.cells[1] << " x " << f.cells[2] << " cells, "
-            << f.collision << " (" << f.precision << " precision), tau = " << f.tau
+            << collision_name(f.collision) << " (" << f.precision << " precision), tau = " << f.tau
             << ", lattice viscosity = " << (f.tau - 0.5) / 3.0 << ", expected Mach = "
             << scene.expected_lattice_speed(particle_speed) / scene::kLatticeSoundSpeed
             << " (limit " << f.max_mach << "), threads = " << threads << "\n";
-  if (f.collision == "trt")
-    std::cout << "fluid: TRT magic " << f.trt_magic << ", omega- = " << s.update.omega_minus
-              << "\n";
+  std::cout << "fluid: " << describe(s.update.collision, s.update.tau) << "\n";
 }
 
 bool due(std::int64_t n, std::int64_t every) {
@@ -94,7 +92,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     ep.listen<porefrac::kinematics_t>(kKinematics);
     particles = ParticleMap(shapes, units, fluid.particle_shape == "core");
   }
-  std::vector<std::string> effects{fluid.collision};
+  std::vector<std::string> effects{collision_name(fluid.collision)};
   if (fluid.body_force != scene::Vec3{}) effects.push_back("body_force");
   if (!fluid.inlets.empty()) effects.push_back("inlets");
   if (!fluid.solids.empty()) effects.push_back("static_solids");

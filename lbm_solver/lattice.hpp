@@ -1,5 +1,8 @@
 #pragma once
-// D3Q15 velocity set in the seed's ordering (eq. 3) with weights (eq. 5).
+// D3Q15 velocity set in the seed's ordering (eq. 3) with weights (eq. 5), and the one home of
+// the lattice's equilibrium (eq. 4), moments and equation of state, used by every kernel,
+// boundary condition and diagnostic. Results are pinned to the bit: keep each expression's
+// order of operations.
 #include <array>
 
 namespace porefrac::lbm {
@@ -21,11 +24,64 @@ constexpr std::array<int, kQ> make_opposites() {
 }
 inline constexpr std::array<int, kQ> kOpp = make_opposites();
 
-// Second-order equilibrium (seed eq. 4) in lattice units (c = 1).
-inline double equilibrium(int i, double rho, double ux, double uy, double uz) {
-  const double eu = kE[i][0] * ux + kE[i][1] * uy + kE[i][2] * uz;
-  const double uu = ux * ux + uy * uy + uz * uz;
-  return kW[i] * rho * (1.0 + 3.0 * eu + 4.5 * eu * eu - 1.5 * uu);
+inline constexpr double kCs2 = 1.0 / 3.0;  // speed of sound squared (c = 1)
+
+// e_q . v and v . v.
+template <class T>
+inline T e_dot(int q, const T v[3]) {
+  return T(kE[q][0]) * v[0] + T(kE[q][1]) * v[1] + T(kE[q][2]) * v[2];
+}
+template <class T>
+inline T dot(const T a[3], const T b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Second-order equilibrium of direction q from eu = e_q.u and uu = u.u.
+template <class T>
+inline T equilibrium(int q, T rho, T eu, T uu) {
+  return T(kW[q]) * rho * (T(1) + T(3) * eu + T(4.5) * eu * eu - T(1.5) * uu);
+}
+inline double equilibrium(int q, double rho, double ux, double uy, double uz) {
+  const double u[3] = {ux, uy, uz};
+  return equilibrium(q, rho, e_dot(q, u), dot(u, u));
+}
+template <class T>
+inline void equilibria(T rho, const T u[3], T feq[kQ]) {
+  const T uu = dot(u, u);
+  for (int q = 0; q < kQ; ++q) feq[q] = equilibrium(q, rho, e_dot(q, u), uu);
+}
+
+// Density and momentum sum_q f_q (1, e_q), summed in direction order.
+template <class T>
+inline void moments(const T* fi, T& rho, T m[3]) {
+  rho = T(0);
+  m[0] = m[1] = m[2] = T(0);
+  for (int q = 0; q < kQ; ++q) {
+    rho += fi[q];
+    m[0] += fi[q] * T(kE[q][0]);
+    m[1] += fi[q] * T(kE[q][1]);
+    m[2] += fi[q] * T(kE[q][2]);
+  }
+}
+template <class T>
+inline T density(const T* fi) {
+  T rho = T(0);
+  for (int q = 0; q < kQ; ++q) rho += fi[q];
+  return rho;
+}
+
+// Equation of state p = c_s^2 (rho - 1): gauge pressure relative to the reference density 1,
+// and back (3 = 1/c_s^2, exactly).
+inline double gauge_pressure(double rho) {
+  return kCs2 * (rho - 1.0);
+}
+inline double density_at_pressure(double p) {
+  return 1.0 + 3.0 * p;
+}
+// The probes' form divides by 3 where gauge_pressure multiplies by 1/3; the two can differ in
+// the last bit, so making them one would change probes.h5.
+inline double probe_gauge_pressure(double rho) {
+  return (rho - 1.0) / 3.0;
 }
 
 }  // namespace porefrac::lbm

@@ -90,22 +90,6 @@ class Model final : public FluidModel {
   std::vector<LinkLoad> link_loads_;
 };
 
-FaceCondition lattice_condition(const BoundarySpec& b, const scene::LatticeUnits& u) {
-  FaceCondition c;
-  if (b.type == "wall") c.type = BoundaryType::Wall;
-  if (b.type == "free_slip") c.type = BoundaryType::FreeSlip;
-  if (b.type == "periodic") c.type = BoundaryType::Periodic;
-  if (b.type == "velocity") {
-    c.type = BoundaryType::Velocity;
-    for (int a = 0; a < 3; ++a) c.velocity[a] = u.velocity(b.velocity[a]);
-  }
-  if (b.type == "pressure") {
-    c.type = BoundaryType::Pressure;
-    c.density = 1.0 + 3.0 * u.pressure(b.pressure);  // p = c_s^2 (rho - 1), gauge
-  }
-  return c;
-}
-
 SignedDistance static_distance(const StaticSolidSpec& s, double dx) {
   if (s.shape == "sphere") {
     const double c[3] = {s.centre[0] / dx, s.centre[1] / dx, s.centre[2] / dx}, r = s.radius / dx;
@@ -135,16 +119,13 @@ ModelSetup model_setup(const FluidScene& scene) {
   ModelSetup s;
   s.cells = f.cells;
   s.units = scene::LatticeUnits{f.dx, scene.run.dt, f.density};
-  s.update.collision = f.collision == "trt" ? Collision::Trt : Collision::Bgk;
+  s.update.collision = f.collision;
   s.update.tau = f.tau;
-  s.update.omega_minus = trt_omega_minus(f.tau, f.trt_magic);
   for (int a = 0; a < 3; ++a) s.update.accel[a] = s.units.accel(f.body_force[a]);
-  for (int i = 0; i < 6; ++i) s.boundaries.faces[i] = lattice_condition(f.faces[i], s.units);
+  for (int i = 0; i < 6; ++i) s.boundaries.faces[i] = f.faces[i];
   for (const auto& in : f.inlets)
-    s.boundaries.regions.push_back(FaceRegion{in.face,
-                                              {in.lo[0], in.lo[1]},
-                                              {in.hi[0], in.hi[1]},
-                                              lattice_condition(in.condition, s.units)});
+    s.boundaries.regions.push_back(
+        FaceRegion{in.face, {in.lo[0], in.lo[1]}, {in.hi[0], in.hi[1]}, in.condition});
   s.sampling_depth = f.sampling_depth;
   s.single_precision = f.precision == "single";
   for (const auto& solid : f.solids)

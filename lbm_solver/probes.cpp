@@ -29,7 +29,7 @@ void ProbeWriter::write(double time, const FluidModel& model) {
                          units_.length(p.position[2])};
     double rho, u[3];
     model.sample(x, rho, u);
-    pressure.push_back(units_.to_si_pressure((rho - 1.0) / 3.0));
+    pressure.push_back(units_.to_si_pressure(probe_gauge_pressure(rho)));
     for (double c : u) velocity.push_back(units_.to_si_velocity(c));
   }
   h5_->append("time", &time);

@@ -65,9 +65,8 @@ void run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, dou
   s.cells = {nx, ny, nz};
   s.update.collision = c.collision;
   s.update.tau = 0.8;
-  s.update.omega_minus = trt_omega_minus(0.8, 3.0 / 16.0);
   s.single_precision = c.single;
-  for (auto& f : s.boundaries.faces) f.type = BoundaryType::Periodic;
+  for (auto& f : s.boundaries.faces) f = Periodic{};
   auto m = make_model(s);
   std::size_t covered = 0;
   if (c.solids) {
@@ -106,11 +105,11 @@ int main(int argc, char** argv) {
     nz = std::atoi(argv[3]);
   }
   if (argc >= 5) steps = std::atoi(argv[4]);
-  const Case cases[] = {{"bgk double", Collision::Bgk, false, false},
-                        {"trt double", Collision::Trt, false, false},
-                        {"bgk single", Collision::Bgk, true, false},
-                        {"bgk double, 30% psm", Collision::Bgk, false, true},
-                        {"trt double, 30% psm", Collision::Trt, false, true}};
+  const Case cases[] = {{"bgk double", Bgk{}, false, false},
+                        {"trt double", Trt{}, false, false},
+                        {"bgk single", Bgk{}, true, false},
+                        {"bgk double, 30% psm", Bgk{}, false, true},
+                        {"trt double, 30% psm", Trt{}, false, true}};
   std::printf(
       "lattice %d x %d x %d, %d steps, D3Q15; kernel traffic counted as 360 B/update "
       "(double) or 180 B (single): two grids, pull, write-allocate\n",

@@ -1,6 +1,7 @@
 #include "scene/fluid_boundaries.hpp"
 
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "run/faces.hpp"
@@ -16,39 +17,49 @@ int face_index(const TableReader& t, const std::string& key, const std::string& 
   t.fail(key, "'" + name + "' is not a face (" + scene::kFaceList + ")");
 }
 
-// A condition given as a name ("wall") or a table ({type = "pressure", pressure = 1e3}).
-BoundarySpec read_condition(const TableReader& parent, const std::string& key) {
-  BoundarySpec b;
-  if (!parent.is_table(key)) {
-    b.type = parent.string(key);
-    if (b.type != "wall" && b.type != "free_slip" && b.type != "periodic")
-      parent.fail(key, "'" + b.type +
-                           "' is not a boundary (wall, free_slip, periodic, or a table with "
-                           "type = \"velocity\" or \"pressure\")");
-    return b;
-  }
-  const TableReader c = parent.table(key);
-  b.type = c.string("type");
-  if (b.type == "velocity")
-    b.velocity = c.vec3("velocity");
-  else if (b.type == "pressure")
-    b.pressure = c.number("pressure");
-  else
-    c.fail("type", "'" + b.type + "' is not velocity or pressure");
-  c.reject_unknown();
-  return b;
+// The conditions of the registry that are named by a string (no keys), or by a table with
+// keys; nullopt if `name` is none of them.
+template <bool WithKeys>
+std::optional<FaceCondition> make_condition(const std::string& name, const TableReader& t,
+                                            const scene::LatticeUnits& u) {
+  std::optional<FaceCondition> c;
+  registry::for_each<Conditions>([&]<class C, std::size_t>() {
+    if (C::kKeys.empty() != WithKeys && name == C::kName) c = C::read(t, u);
+  });
+  return c;
+}
+template <bool WithKeys>
+std::string condition_names(const std::string& last, const std::string& quote = "") {
+  return registry::names<Conditions>([]<class C>() { return C::kKeys.empty() != WithKeys; }, last,
+                                     quote);
 }
 
-InletSpec read_inlet(const TableReader& e, const scene::DomainSpec& domain, double dx) {
+// A condition given as a name ("wall") or a table ({type = "pressure", pressure = 1e3}).
+FaceCondition read_condition(const TableReader& parent, const std::string& key,
+                             const scene::LatticeUnits& u) {
+  if (!parent.is_table(key)) {
+    const std::string name = parent.string(key);
+    if (const auto c = make_condition<false>(name, parent, u)) return *c;
+    parent.fail(key, "'" + name + "' is not a boundary (" + condition_names<false>(", ") +
+                         ", or a table with type = " + condition_names<true>(" or ", "\"") + ")");
+  }
+  const TableReader t = parent.table(key);
+  const std::string type = t.string("type");
+  const auto c = make_condition<true>(type, t, u);
+  if (!c) t.fail("type", "'" + type + "' is not " + condition_names<true>(" or "));
+  t.reject_unknown();
+  return *c;
+}
+
+// Conditions with keys may hold on part of a face.
+InletSpec read_inlet(const TableReader& e, const scene::LatticeUnits& u,
+                     const scene::DomainSpec& domain, double dx) {
   InletSpec in;
   in.face = face_index(e, "face", e.string("face"));
-  in.condition.type = e.string("type");
-  if (in.condition.type == "pressure")
-    in.condition.pressure = e.number("pressure");
-  else if (in.condition.type == "velocity")
-    in.condition.velocity = e.vec3("velocity");
-  else
-    e.fail("type", "'" + in.condition.type + "' is not pressure or velocity");
+  const std::string type = e.string("type");
+  const auto c = make_condition<true>(type, e, u);
+  if (!c) e.fail("type", "'" + type + "' is not " + condition_names<true>(" or "));
+  in.condition = *c;
   in.min = e.vec2("min");
   in.max = e.vec2("max");
   int n = 0;
@@ -73,22 +84,27 @@ bool overlap(const InletSpec& a, const InletSpec& b) {
 
 }  // namespace
 
-void read_boundaries(const TableReader& t, const scene::DomainSpec& domain, FluidSpec& f) {
+void read_boundaries(const TableReader& t, const scene::LatticeUnits& units,
+                     const scene::DomainSpec& domain, FluidSpec& f) {
   if (t.has("boundaries")) {
     const TableReader b = t.table("boundaries");
     for (int i = 0; i < scene::kFaces; ++i)
-      if (b.has(kFaceNames[i])) f.faces[i] = read_condition(b, kFaceNames[i]);
+      if (b.has(kFaceNames[i])) f.faces[i] = read_condition(b, kFaceNames[i], units);
     b.reject_unknown();
-    for (int a = 0; a < 3; ++a)
-      if ((f.faces[2 * a].type == "periodic") != (f.faces[2 * a + 1].type == "periodic"))
-        b.fail(kFaceNames[2 * a], "periodic must be set on both faces of an axis");
+    for (int a = 0; a < 3; ++a) {
+      const FaceCondition &lo = f.faces[2 * a], &hi = f.faces[2 * a + 1];
+      if (paired(lo) != paired(hi))
+        b.fail(kFaceNames[2 * a], std::string(registry::name_of(paired(lo) ? lo : hi)) +
+                                      " must be set on both faces of an axis");
+    }
   }
   if (!t.has("inlets")) return;
   for (std::size_t i = 0; i < t.array_size("inlets"); ++i) {
     const TableReader e = t.element("inlets", i);
-    InletSpec in = read_inlet(e, domain, f.dx);
-    if (f.faces[in.face].type == "periodic")
-      e.fail("face", "an inlet cannot lie on a periodic face");
+    InletSpec in = read_inlet(e, units, domain, f.dx);
+    if (paired(f.faces[in.face]))
+      e.fail("face", std::string("an inlet cannot lie on a ") +
+                         registry::name_of(f.faces[in.face]) + " face");
     for (std::size_t j = 0; j < f.inlets.size(); ++j)
       if (overlap(in, f.inlets[j]))
         e.fail("min", "overlaps fluid.inlets[" + std::to_string(j) + "]");

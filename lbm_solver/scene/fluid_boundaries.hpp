@@ -5,7 +5,9 @@
 
 namespace porefrac::lbm {
 
-void read_boundaries(const scene::TableReader& t, const scene::DomainSpec& domain, FluidSpec& f);
+// Conditions are read into lattice units (each converts its own keys).
+void read_boundaries(const scene::TableReader& t, const scene::LatticeUnits& units,
+                     const scene::DomainSpec& domain, FluidSpec& f);
 void read_probes(const scene::TableReader& t, const scene::RunSpec& run,
                  const scene::DomainSpec& domain, FluidSpec& f);
 void read_static_solids(const scene::TableReader& t, FluidSpec& f);

@@ -21,6 +21,22 @@ std::string one_of(const TableReader& t, const std::string& key, const std::stri
   t.fail(key, "'" + v + "' is not one of " + list);
 }
 
+// fluid.lattice.collision names a row of collision/registry.hpp. Every operator reads and
+// checks its own keys, chosen or not, so a scene may switch operator and keep them.
+Collision read_collision(const TableReader& t) {
+  const std::string name = t.string("collision", collision_name(Collision{}));
+  bool known = false;
+  registry::for_each<Operators>(
+      [&]<class Op, std::size_t>() { known = known || name == Op::kName; });
+  if (!known) t.fail("collision", "'" + name + "' is not one of " + registry::names<Operators>());
+  Collision chosen;
+  registry::for_each<Operators>([&]<class Op, std::size_t>() {
+    const Op op = Op::read(t);
+    if (name == Op::kName) chosen = op;
+  });
+  return chosen;
+}
+
 void read_cells(const TableReader& t, const scene::RunSpec& run, const scene::DomainSpec& domain,
                 FluidSpec& f) {
   for (int a = 0; a < 3; ++a) {
@@ -59,9 +75,7 @@ void read_output(const TableReader& t, const scene::RunSpec& run, const scene::D
 void read_lattice(const TableReader& t, const scene::RunSpec& run, const scene::DomainSpec& domain,
                   FluidSpec& f) {
   f.dx = t.positive("dx");
-  f.collision = one_of(t, "collision", f.collision, {"bgk", "trt"});
-  f.trt_magic = t.number("trt_magic", f.trt_magic);
-  if (f.trt_magic <= 0.0) t.fail("trt_magic", "must be > 0");
+  f.collision = read_collision(t);
   f.precision = one_of(t, "precision", f.precision, {"double", "single"});
   const std::int64_t depth = t.integer("solid_sampling_depth", f.sampling_depth);
   if (depth < 0 || depth > 6) t.fail("solid_sampling_depth", "must be in 0..6");
@@ -89,7 +103,7 @@ FluidSpec read_fluid(const TableReader& t, const scene::RunSpec& run,
   read_lattice(t.table("lattice"), run, domain, f);
   f.body_force = t.vec3("body_force", {0.0, 0.0, 0.0});
   read_output(t, run, domain, f);
-  read_boundaries(t, domain, f);
+  read_boundaries(t, scene::LatticeUnits{f.dx, run.dt, f.density}, domain, f);
   read_probes(t, run, domain, f);
   read_static_solids(t, f);
   t.reject_unknown();

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "boundary/registry.hpp"
+#include "collision/registry.hpp"
 #include "run/run_scene.hpp"
 #include "run/toml_reader.hpp"
 
@@ -15,15 +17,9 @@ namespace porefrac::lbm {
 
 using scene::Vec3;
 
-struct BoundarySpec {
-  std::string type = "wall";  // wall, free_slip, periodic, velocity, pressure
-  Vec3 velocity{};            // velocity: m/s
-  double pressure = 0.0;      // pressure: gauge pressure, Pa
-};
-
-struct InletSpec {  // a boundary on part of a face (the injection hole of seed fig. 6)
-  int face = 0;     // 2 * axis + (0 low, 1 high)
-  BoundarySpec condition;
+struct InletSpec {          // a boundary on part of a face (the injection hole of seed fig. 6)
+  int face = 0;             // 2 * axis + (0 low, 1 high)
+  FaceCondition condition;  // derived: lattice units
   std::array<double, 2> min{}, max{};  // along the face's other two axes, increasing order, m
   std::array<int, 2> lo{}, hi{};       // derived: cell ranges [lo, hi)
 };
@@ -42,11 +38,10 @@ struct StaticSolidSpec {  // fixed solid or porous region, combined with the par
 };
 
 struct FluidSpec {
-  double density = 0.0;           // kg/m^3 (scene::FluidProperties)
-  double viscosity = 0.0;         // kinematic, m^2/s (scene::FluidProperties)
-  double dx = 0.0;                // lattice spacing, m; this and below: [fluid.lattice]
-  std::string collision = "bgk";  // bgk or trt
-  double trt_magic = 3.0 / 16.0;
+  double density = 0.0;                    // kg/m^3 (scene::FluidProperties)
+  double viscosity = 0.0;                  // kinematic, m^2/s (scene::FluidProperties)
+  double dx = 0.0;                         // lattice spacing, m; this and below: [fluid.lattice]
+  Collision collision;                     // an operator of collision/registry.hpp, with its keys
   std::string precision = "double";        // double or single
   int sampling_depth = 2;                  // boundary cells are sampled on a (2^depth)^3 sub-grid
   std::string particle_shape = "dilated";  // dilated or core (spheropolyhedra only)
@@ -59,7 +54,7 @@ struct FluidSpec {
   std::int64_t output_every = 0;    // fluid field interval, steps (0: first and last)
   Vec3 output_min{}, output_max{};  // crop box, m (default: whole box)
   int output_stride = 1;
-  std::array<BoundarySpec, 6> faces;  // indexed by scene::Face
+  std::array<FaceCondition, 6> faces;  // indexed by scene::Face; derived: lattice units
   std::vector<InletSpec> inlets;
   std::vector<ProbeSpec> probes;
   std::int64_t probe_every = 1;  // steps

@@ -41,7 +41,7 @@ double poiseuille_error(int h, Collision c, bool single = false, double tau = 0.
 TEST(Channel, BodyForcePoiseuilleConvergesAtSecondOrderWithBgk) {
   const std::vector<double> h{8, 12, 16, 24};
   std::vector<double> err;
-  for (double n : h) err.push_back(poiseuille_error(static_cast<int>(n), Collision::Bgk));
+  for (double n : h) err.push_back(poiseuille_error(static_cast<int>(n), Bgk{}));
   const double order = convergence_order(h, err);
   EXPECT_NEAR(order, 2.0, 0.15) << "errors " << err[0] << " " << err[3];
   EXPECT_LT(err.back(), 2e-3);
@@ -49,12 +49,11 @@ TEST(Channel, BodyForcePoiseuilleConvergesAtSecondOrderWithBgk) {
 
 TEST(Channel, TrtWithMagicThreeSixteenthsIsExactForPoiseuille) {
   // With Lambda = 3/16 half-way bounce-back sits exactly at the wall for any tau.
-  for (double tau : {0.6, 1.2}) EXPECT_LT(poiseuille_error(8, Collision::Trt, false, tau), 1e-8);
+  for (double tau : {0.6, 1.2}) EXPECT_LT(poiseuille_error(8, Trt{}, false, tau), 1e-8);
 }
 
 TEST(Channel, SinglePrecisionStaysCloseToDouble) {
-  const double d = poiseuille_error(12, Collision::Bgk),
-               f = poiseuille_error(12, Collision::Bgk, true);
+  const double d = poiseuille_error(12, Bgk{}), f = poiseuille_error(12, Bgk{}, true);
   EXPECT_NEAR(f, d, 2e-4);
 }
 
@@ -66,13 +65,11 @@ TEST(Channel, PressureDrivenPoiseuilleConvergesAtSecondOrder) {
     // Pressure is held at the ghost-cell centres, so the driven length is nx + 1.
     const double tau = 0.8, nu = (tau - 0.5) / 3.0, umax = 1e-3, length = 2 * n + 1;
     ModelSetup s = lattice_setup(2 * n, n, 2, tau);
-    s.update.collision = Collision::Trt;
-    s.update.omega_minus = trt_omega_minus(tau, 1.0 / 4.0);  // not the exact magic value
+    s.update.collision = Trt{1.0 / 4.0};  // not the exact magic value
     periodic(s, 2);
     const double gradient = 8.0 * nu * umax / (n * n);  // -dp/dx, lattice
-    s.boundaries.faces[0].type = BoundaryType::Pressure;
-    s.boundaries.faces[0].density = 1.0 + 3.0 * gradient * length;
-    s.boundaries.faces[1].type = BoundaryType::Pressure;
+    s.boundaries.faces[0] = Pressure{1.0 + 3.0 * gradient * length};
+    s.boundaries.faces[1] = Pressure{};
     auto m = make_model(s);
     const FluidFields f = run_to_steady(*m, s, 200000, 1e-11);
     double num = 0.0, den = 0.0;
@@ -93,10 +90,10 @@ TEST(Channel, FreeSlipWallGivesHalfChannelProfile) {
   const int h = 16;
   const double tau = 0.8, nu = (tau - 0.5) / 3.0;
   ModelSetup s = lattice_setup(2, h, 2, tau);
-  s.update.collision = Collision::Trt;
+  s.update.collision = Trt{};
   periodic(s, 0);
   periodic(s, 2);
-  s.boundaries.faces[3].type = BoundaryType::FreeSlip;  // y = H: free slip; y = 0: no slip
+  s.boundaries.faces[3] = FreeSlip{};  // y = H: free slip; y = 0: no slip
   s.update.accel[0] = 1e-5;
   auto m = make_model(s);
   const FluidFields f = run_to_steady(*m, s, 200000, 1e-11);
@@ -110,9 +107,8 @@ TEST(Channel, VelocityInletFluxLeavesThroughPressureOutlet) {
   const int h = 12, l = 36;
   ModelSetup s = lattice_setup(l, h, 2, 0.8);
   periodic(s, 2);
-  s.boundaries.faces[0].type = BoundaryType::Velocity;
-  s.boundaries.faces[0].velocity[0] = 0.01;
-  s.boundaries.faces[1].type = BoundaryType::Pressure;
+  s.boundaries.faces[0] = Velocity{{0.01, 0.0, 0.0}};
+  s.boundaries.faces[1] = Pressure{};
   auto m = make_model(s);
   const FluidFields f = run_to_steady(*m, s, 100000, 1e-10);
   // Mass flux sum rho u through the first and the last cross-section.

@@ -12,13 +12,12 @@ inline ModelSetup lattice_setup(int nx, int ny, int nz, double tau) {
   ModelSetup s;
   s.cells = {nx, ny, nz};
   s.update.tau = tau;
-  s.update.omega_minus = trt_omega_minus(tau, 3.0 / 16.0);
   return s;
 }
 
 inline void periodic(ModelSetup& s, int axis) {
-  s.boundaries.faces[2 * axis].type = BoundaryType::Periodic;
-  s.boundaries.faces[2 * axis + 1].type = BoundaryType::Periodic;
+  s.boundaries.faces[2 * axis] = Periodic{};
+  s.boundaries.faces[2 * axis + 1] = Periodic{};
 }
 
 inline FieldWindow whole(const ModelSetup& s) {

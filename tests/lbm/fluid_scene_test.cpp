@@ -7,6 +7,7 @@
 
 using porefrac::lbm::load_fluid_scene;
 using namespace porefrac::testing;
+namespace lbm = porefrac::lbm;
 
 namespace {
 
@@ -87,4 +88,33 @@ TEST(FluidScene, BoundaryInletAndProbeErrorsAreNamed) {
   EXPECT_NE(error_of(kGoodScene + "[[fluid.probes]]\nname = \"p\"\nposition = [0.1, 0.0, 0.0]\n")
                 .find("'fluid.probes[0].position': probe lies outside the domain"),
             std::string::npos);
+}
+
+TEST(FluidScene, OperatorsAndConditionsReadTheirOwnKeys) {
+  EXPECT_NE(error_of(edit("dx = 5.0e-4", "dx = 5.0e-4\ncollision = \"trt\"\ntrt_magic = 0.0"))
+                .find("'fluid.lattice.trt_magic': must be > 0"),
+            std::string::npos);
+  const auto trt = load_fluid_scene(
+      write_scene(edit("dx = 5.0e-4", "dx = 5.0e-4\ncollision = \"trt\"\ntrt_magic = 0.25")),
+      "test");
+  EXPECT_EQ(std::get<lbm::Trt>(trt.fluid.collision).magic, 0.25);
+  EXPECT_NE(error_of(kGoodScene + "[fluid.boundaries]\nx_low = { type = \"pressure\" }\n")
+                .find("'fluid.boundaries.x_low.pressure': missing"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGoodScene + "[[fluid.inlets]]\nface = \"x_low\"\ntype = \"wall\"\n")
+                .find("'fluid.inlets[0].type': 'wall' is not velocity or pressure"),
+            std::string::npos);
+  // Each condition converts its keys to lattice units as it reads them.
+  const auto s = load_fluid_scene(
+      write_scene(kGoodScene +
+                  "[fluid.boundaries]\nx_low = { type = \"pressure\", pressure = 2.0 }\n"
+                  "x_high = { type = \"velocity\", velocity = [0.01, 0.0, 0.0] }\n"
+                  "y_low = \"free_slip\"\n"),
+      "test");
+  const porefrac::scene::LatticeUnits u{s.fluid.dx, s.run.dt, s.fluid.density};
+  EXPECT_EQ(std::get<lbm::Pressure>(s.fluid.faces[0]).density,
+            lbm::density_at_pressure(u.pressure(2.0)));
+  EXPECT_EQ(std::get<lbm::Velocity>(s.fluid.faces[1]).velocity[0], u.velocity(0.01));
+  EXPECT_TRUE(std::holds_alternative<lbm::FreeSlip>(s.fluid.faces[2]));
+  EXPECT_TRUE(std::holds_alternative<lbm::Wall>(s.fluid.faces[3]));
 }

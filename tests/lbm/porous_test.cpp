@@ -18,7 +18,7 @@ using namespace porefrac::lbm::test;
 // m = (1 - B) F / (2B); the physical velocity u = (m + F/2) / rho = a / (2B). Darcy's law
 // u = (k / nu) a then gives the PSM permeability k = nu / (2 B(gamma, tau)) (lattice units).
 TEST(Porous, UniformSolidFractionPermeabilityMatchesPsmPrediction) {
-  for (Collision c : {Collision::Bgk, Collision::Trt})
+  for (Collision c : {Collision{Bgk{}}, Collision{Trt{}}})
     for (double tau : {0.6, 1.0})
       for (double gamma : {0.1, 0.4, 0.9}) {
         ModelSetup s = lattice_setup(4, 4, 4, tau);

@@ -1,0 +1,43 @@
+#pragma once
+// Pressure (density) inlet or outlet, held at the ghost-cell centres half a cell outside the
+// face, by non-equilibrium extrapolation. Scene name "pressure"; key pressure, gauge Pa.
+#include <array>
+
+#include "boundary/condition.hpp"
+#include "run/units.hpp"
+
+namespace porefrac::lbm {
+
+struct Pressure {
+  static constexpr const char* kName = "pressure";
+  static constexpr std::array<const char*, 1> kKeys{"pressure"};
+  static constexpr bool kPaired = false;
+  static constexpr int kRank = 2;
+
+  double density = 1.0;  // lattice units
+
+  template <class Reader>
+  static Pressure read(const Reader& t, const scene::LatticeUnits& u) {
+    return {density_at_pressure(u.pressure(t.number(kKeys[0])))};
+  }
+  static void cross(int axis, LinkGeometry& l) { cross_face(axis, l); }
+  // Reads the ghost's neighbour across the face, not the link's target.
+  template <class T>
+  GhostLink link(const Grid<T>& g, const LinkGeometry& l) const {
+    const std::size_t cell = g.index(l.normal[0], l.normal[1], l.normal[2]);
+    return {l.dst(g), l.q * g.cells + cell, cell, l.q, density};
+  }
+  // Guo, Zheng & Shi (2002): the equilibrium of the imposed density and the neighbour's
+  // velocity, plus the neighbour's non-equilibrium part, so shear stress passes intact.
+  template <class T>
+  static void apply(Grid<T>& g, const GhostLink& l) {
+    double fi[kQ], rho, m[3];
+    for (int q = 0; q < kQ; ++q) fi[q] = g.at(q, l.cell);
+    moments(fi, rho, m);
+    const double u[3] = {m[0] / rho, m[1] / rho, m[2] / rho};
+    g.f[l.dst] = static_cast<T>(equilibrium(l.q, l.value, u[0], u[1], u[2]) +
+                                (g.f[l.src] - equilibrium(l.q, rho, u[0], u[1], u[2])));
+  }
+};
+
+}  // namespace porefrac::lbm
