@@ -1,14 +1,18 @@
 #include "particle_writer.hpp"
 
+#include "run/output_names.hpp"
 #include "run/xdmf.hpp"
 
 namespace porefrac::dem {
 
+namespace names = io::particles;
+
 ParticleWriter::ParticleWriter(const std::string& dir, std::size_t n)
     : dir_(dir), n_(n), h5_(dir + "/particles.h5") {
-  h5_.add("time", {});
-  for (const char* name : {"position", "velocity", "omega", "hydro_force"}) h5_.add(name, {n, 3});
-  h5_.add("orientation", {n, 4});
+  h5_.add(names::kTime, {});
+  for (const char* name : {names::kPosition, names::kVelocity, names::kOmega, names::kHydroForce})
+    h5_.add(name, {n, 3});
+  h5_.add(names::kOrientation, {n, 4});
 }
 
 void ParticleWriter::write(double t, const Bodies& b, const std::vector<Vec3>& hydro_force) {
@@ -18,18 +22,18 @@ void ParticleWriter::write(double t, const Bodies& b, const std::vector<Vec3>& h
       for (int a = 0; a < 3; ++a) row[3 * i + a] = v[i][a];
     h5_.append(name, row.data());
   };
-  h5_.append("time", &t);
-  put3("position", b.x);
-  put3("velocity", b.v);
-  put3("omega", b.omega);
-  put3("hydro_force", hydro_force);
+  h5_.append(names::kTime, &t);
+  put3(names::kPosition, b.x);
+  put3(names::kVelocity, b.v);
+  put3(names::kOmega, b.omega);
+  put3(names::kHydroForce, hydro_force);
   for (std::size_t i = 0; i < n_; ++i) {
     row[4 * i] = b.q[i].w();
     row[4 * i + 1] = b.q[i].x();
     row[4 * i + 2] = b.q[i].y();
     row[4 * i + 3] = b.q[i].z();
   }
-  h5_.append("orientation", row.data());
+  h5_.append(names::kOrientation, row.data());
   h5_.flush();
   times_.push_back(t);
   // Rewriting the companion costs O(rows); at most every 2 s keeps long runs linear.

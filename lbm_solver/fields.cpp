@@ -7,6 +7,7 @@
 
 #include "collide_stream.hpp"
 #include "run/h5_series.hpp"
+#include "run/output_names.hpp"
 #include "run/xdmf.hpp"
 
 namespace porefrac::lbm {
@@ -58,9 +59,10 @@ void FieldWriter::write(std::int64_t step, double time, const FluidFields& f) {
   char name[32];
   std::snprintf(name, sizeof name, "fluid_%06lld.h5", static_cast<long long>(step));
   const hsize_t nz = cells_[2], ny = cells_[1], nx = cells_[0];
-  io::write_fields(dir_ + "/" + name, {{"pressure", {nz, ny, nx}, f.pressure.data()},
-                                       {"velocity", {nz, ny, nx, 3}, f.velocity.data()},
-                                       {"solid_fraction", {nz, ny, nx}, f.solid_fraction.data()}});
+  io::write_fields(dir_ + "/" + name,
+                   {{io::fluid::kPressure, {nz, ny, nx}, f.pressure.data()},
+                    {io::fluid::kVelocity, {nz, ny, nx, 3}, f.velocity.data()},
+                    {io::fluid::kSolidFraction, {nz, ny, nx}, f.solid_fraction.data()}});
   written_.emplace_back(time, name);
   std::vector<io::FluidSnapshot> snaps;
   for (const auto& [t, file] : written_) snaps.push_back({t, file});

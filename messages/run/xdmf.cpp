@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "run/output_names.hpp"
+
 namespace porefrac::io {
 namespace {
 
@@ -48,12 +50,13 @@ void write_particles_xdmf(const std::string& path, const std::string& h5_name,
     x << "<Grid Name=\"particles\" GridType=\"Uniform\">\n<Time Value=\"" << times[t] << "\"/>\n"
       << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_particles << "\"/>\n"
       << "<Geometry GeometryType=\"XYZ\">\n"
-      << slab(h5_name, "position", t, nt, n_particles, 3) << "</Geometry>\n";
-    for (const char* a : {"velocity", "omega", "hydro_force"})
+      << slab(h5_name, particles::kPosition, t, nt, n_particles, 3) << "</Geometry>\n";
+    for (const char* a : {particles::kVelocity, particles::kOmega, particles::kHydroForce})
       x << "<Attribute Name=\"" << a << "\" AttributeType=\"Vector\" Center=\"Node\">\n"
         << slab(h5_name, a, t, nt, n_particles, 3) << "</Attribute>\n";
-    x << "<Attribute Name=\"orientation\" AttributeType=\"Vector\" Center=\"Node\">\n"
-      << slab(h5_name, "orientation", t, nt, n_particles, 4) << "</Attribute>\n</Grid>\n";
+    x << "<Attribute Name=\"" << particles::kOrientation
+      << "\" AttributeType=\"Vector\" Center=\"Node\">\n"
+      << slab(h5_name, particles::kOrientation, t, nt, n_particles, 4) << "</Attribute>\n</Grid>\n";
   }
   x << kFooter;
   replace_file(path, x.str());
@@ -73,13 +76,15 @@ void write_fluid_xdmf(const std::string& path, const std::vector<FluidSnapshot>&
       << origin[0] << "</DataItem>\n"
       << "<DataItem Dimensions=\"3\" Format=\"XML\">" << spacing << " " << spacing << " " << spacing
       << "</DataItem>\n</Geometry>\n";
-    for (const char* a : {"pressure", "solid_fraction"})
+    for (const char* a : {fluid::kPressure, fluid::kSolidFraction})
       x << "<Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
         << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"Float\" Precision=\"8\" "
         << "Format=\"HDF\">" << s.h5_name << ":/" << a << "</DataItem>\n</Attribute>\n";
-    x << "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Cell\">\n"
+    x << "<Attribute Name=\"" << fluid::kVelocity
+      << "\" AttributeType=\"Vector\" Center=\"Cell\">\n"
       << "<DataItem Dimensions=\"" << dims << " 3\" NumberType=\"Float\" Precision=\"8\" "
-      << "Format=\"HDF\">" << s.h5_name << ":/velocity</DataItem>\n</Attribute>\n</Grid>\n";
+      << "Format=\"HDF\">" << s.h5_name << ":/" << fluid::kVelocity
+      << "</DataItem>\n</Attribute>\n</Grid>\n";
   }
   x << kFooter;
   replace_file(path, x.str());
