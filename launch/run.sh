@@ -70,8 +70,10 @@ resolve() {
 export OMP_WAIT_POLICY=PASSIVE  # idle OpenMP threads sleep: three processes share two cores
 common=(--scene "$scene")
 [ -n "$stall" ] && common+=(--stall-timeout "$stall")
-# Validate before anything is written: each process checks the scene it will read.
-needs="$("$coupler_exe" "${common[@]}" --check)" || exit 2
+# Validate before anything is written: each process checks the scene it will read, and the
+# options it will be given.
+checked=(--threads "$threads" --fault-drop "$drop")
+needs="$("$coupler_exe" "${common[@]}" "${checked[@]}" --check)" || exit 2
 roles=""
 while read -r role exe; do
   roles="$roles $role"
@@ -82,7 +84,7 @@ while read -r role exe; do
 done <<<"$needs"
 for role in $roles; do
   exe_var="${role}_exe"
-  "${!exe_var}" "${common[@]}" --check || exit 2
+  "${!exe_var}" "${common[@]}" "${checked[@]}" --check || exit 2
 done
 
 # Re-enter in a private network namespace so concurrent runs never hear each other.

@@ -6,6 +6,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(unit_tests
   unit/run_scene_test.cpp
+  unit/process_options_test.cpp
   unit/message_test.cpp)
 target_link_libraries(unit_tests PRIVATE porefrac_run porefrac_transport GTest::gtest_main)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)

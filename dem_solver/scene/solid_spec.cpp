@@ -13,6 +13,8 @@ using scene::TableReader;
 
 const std::set<std::string> kFixable{"x", "y", "z", "rotation", "all"};
 constexpr std::int64_t kMaxGridCells = 100000;
+// Most particles a scene may hold (every count sizes arrays before anything runs).
+constexpr double kMaxParticles = 1e6;
 
 void check_inside(const TableReader& t, const SphereSpec& s, const scene::DomainSpec& d) {
   for (int a = 0; a < 3; ++a)
@@ -132,6 +134,13 @@ SolidSpec read_solid(const TableReader& t, const scene::RunScene& run) {
       });
   if (s.spheres.empty() && s.prisms.empty() && s.boxes.empty() && s.prism_grids.empty())
     t.fail("spheres", "at least one particle is needed (spheres, prisms, boxes or prism_grid)");
+  double particles = static_cast<double>(s.spheres.size() + s.prisms.size() + s.boxes.size());
+  for (const auto& g : s.prism_grids) particles += 2.0 * g.nx * g.ny;
+  if (particles > kMaxParticles)
+    t.fail(s.prism_grids.empty() ? "spheres" : "prism_grid",
+           "the scene has " + std::to_string(static_cast<long long>(particles)) +
+               " particles, more than the limit of " +
+               std::to_string(static_cast<long long>(kMaxParticles)));
   if (t.has("motion")) s.motion = read_motion(t.table("motion"));
   t.reject_unknown();
   return s;

@@ -1,6 +1,10 @@
 #include "scene/fluid_spec.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "run/units.hpp"
 #include "scene/fluid_boundaries.hpp"
@@ -9,6 +13,9 @@ namespace porefrac::lbm {
 namespace {
 
 using scene::TableReader;
+
+// Cells along one axis: beyond any lattice that fits in memory, and far inside int.
+constexpr double kMaxCellsPerAxis = 1 << 20;
 
 std::string one_of(const TableReader& t, const std::string& key, const std::string& fallback,
                    std::initializer_list<const char*> allowed) {
@@ -37,15 +44,36 @@ Collision read_collision(const TableReader& t) {
   return chosen;
 }
 
+// Populations of two grids with ghost layers, plus coverage and output work per cell.
+void check_memory(const TableReader& t, const FluidSpec& f) {
+  const double cells = (f.cells[0] + 2.0) * (f.cells[1] + 2.0) * (f.cells[2] + 2.0);
+  const double bytes = cells * (2.0 * kQ * (f.precision == "single" ? 4.0 : 8.0) + 64.0);
+  const double have = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+  if (have > 0.0 && bytes > have) {
+    char what[160];
+    std::snprintf(what, sizeof what,
+                  "a lattice of %d x %d x %d cells needs about %.1f GiB, more than the %.1f GiB "
+                  "of this machine; raise dx or shrink domain.size",
+                  f.cells[0], f.cells[1], f.cells[2], bytes / kGiB, have / kGiB);
+    t.fail("dx", what);
+  }
+}
+
 void read_cells(const TableReader& t, const scene::RunSpec& run, const scene::DomainSpec& domain,
                 FluidSpec& f) {
   for (int a = 0; a < 3; ++a) {
     const double n = domain.size[a] / f.dx;
     const long cells = std::lround(n);
+    if (!(n < kMaxCellsPerAxis))
+      t.fail("dx", "gives " + std::to_string(static_cast<long long>(std::min(n, 1e18))) +
+                       " cells along an axis, more than the limit of " +
+                       std::to_string(static_cast<long long>(kMaxCellsPerAxis)));
     if (cells < 3 || std::abs(n - static_cast<double>(cells)) > 1e-6 * n)
       t.fail("dx", "domain.size must be a whole number (>= 3) of cells in every direction");
     f.cells[a] = static_cast<int>(cells);
   }
+  check_memory(t, f);
   f.tau = scene::relaxation_time(f.viscosity, f.dx, run.dt);
   // tau -> 0.5 is zero lattice viscosity: BGK loses stability well before it.
   if (f.tau < scene::kMinTau)

@@ -4,6 +4,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string_view>
@@ -23,10 +24,21 @@ double to_double(const std::string& program, const std::string& flag, const std:
   try {
     std::size_t used = 0;
     const double d = std::stod(v, &used);
-    if (used == v.size()) return d;
+    if (used == v.size() && std::isfinite(d)) return d;
   } catch (const std::exception&) {
   }
-  usage_error(program, "option " + flag + ": '" + v + "' is not a number");
+  usage_error(program, "option " + flag + ": '" + v + "' is not a finite number");
+}
+
+// A whole number in [lo, hi].
+std::int64_t to_integer(const std::string& program, const std::string& flag, const std::string& v,
+                        double lo, double hi) {
+  const double d = to_double(program, flag, v);
+  if (d != std::floor(d) || d < lo || d > hi)
+    usage_error(program, "option " + flag + " must be a whole number in [" +
+                             std::to_string(static_cast<long long>(lo)) + ", " +
+                             std::to_string(static_cast<long long>(hi)) + "]");
+  return static_cast<std::int64_t>(d);
 }
 
 }  // namespace
@@ -46,7 +58,7 @@ ProcessOptions parse_process_options(int argc, char** argv, const std::string& p
     } else if (flag == "--out") {
       o.out = value;
     } else if (flag == "--run-id") {
-      o.run_id = static_cast<std::int64_t>(to_double(program, flag, value));
+      o.run_id = to_integer(program, flag, value, 0.0, 9007199254740992.0);  // 2^53
     } else if (flag == "--lcm-url") {
       o.lcm_url = value;
     } else if (flag == "--fault-drop") {
@@ -54,8 +66,7 @@ ProcessOptions parse_process_options(int argc, char** argv, const std::string& p
       if (o.fault_drop < 0.0 || o.fault_drop >= 1.0)
         usage_error(program, "option --fault-drop must be in [0, 1)");
     } else if (flag == "--threads") {
-      o.threads = static_cast<int>(to_double(program, flag, value));
-      if (o.threads < 1) usage_error(program, "option --threads must be >= 1");
+      o.threads = static_cast<int>(to_integer(program, flag, value, 1, kMaxThreads));
     } else if (flag == "--stall-timeout") {
       o.stall_timeout = to_double(program, flag, value);
       if (o.stall_timeout <= 0.0) usage_error(program, "option --stall-timeout must be > 0");

@@ -12,6 +12,9 @@ struct RunAborted : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Most threads a solver may be given (more only thrashes, and thread creation fails).
+inline constexpr int kMaxThreads = 256;
+
 struct ProcessOptions {
   std::string scene;
   std::string out;

@@ -1,6 +1,7 @@
 #include "run/toml_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace porefrac::scene {
 
@@ -58,6 +59,12 @@ double TableReader::positive(const std::string& key) const {
 std::int64_t TableReader::steps(const std::string& key, double seconds, double dt) const {
   const double n = seconds / dt;
   if (n < 0.5) fail(key, "shorter than one time step (run.dt)");
+  if (!(n <= static_cast<double>(kMaxSteps))) {
+    char what[96];
+    std::snprintf(what, sizeof what, "is %.3g time steps (run.dt), more than the limit of %.0e", n,
+                  static_cast<double>(kMaxSteps));
+    fail(key, what);
+  }
   return static_cast<std::int64_t>(std::llround(n));
 }
 

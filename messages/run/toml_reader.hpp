@@ -2,6 +2,7 @@
 // Strict reading of TOML tables: every key read is recorded so that unknown keys can be
 // reported, and every error names the file and the full key.
 #include <array>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,9 @@ struct SceneError : std::runtime_error {
 toml::table parse_scene_file(const std::string& file);
 // The same for a scene given as text (tests, benchmarks); `name` stands for the file.
 toml::table parse_scene_text(const std::string& text, const std::string& name);
+
+// Most time steps a duration may span: far beyond any run, well inside int64.
+inline constexpr std::int64_t kMaxSteps = 1'000'000'000'000;
 
 class TableReader {
  public:

@@ -53,3 +53,13 @@ TEST(SolidScene, ParticleSpeedEstimateIsTheStokesSpeedOfTheFastestSphere) {
   const double stokes = 2.0 / 9.0 * 500.0 * 9.81 * 1.5e-3 * 1.5e-3 / (1000.0 * 1.0e-4);
   EXPECT_NEAR(porefrac::dem::expected_particle_speed(s, s.solid), stokes, 1e-12 * stokes);
 }
+
+TEST(SolidScene, ParticleCountsBeyondTheLimitAreRefused) {
+  const std::string grid =
+      "[[solid.prism_grid]]\nradius = 1e-5\ndensity = 2000.0\norigin = [0.0, 0.0, 0.0]\n"
+      "cell = [1e-4, 1e-4, 1e-4]\nnx = 100000\nny = 100000\n";
+  EXPECT_NE(error_of(kGoodScene + grid)
+                .find("'solid.prism_grid': the scene has 20000000001 particles, more than the "
+                      "limit of 1000000"),
+            std::string::npos);
+}

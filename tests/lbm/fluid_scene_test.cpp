@@ -118,3 +118,14 @@ TEST(FluidScene, OperatorsAndConditionsReadTheirOwnKeys) {
   EXPECT_TRUE(std::holds_alternative<lbm::FreeSlip>(s.fluid.faces[2]));
   EXPECT_TRUE(std::holds_alternative<lbm::Wall>(s.fluid.faces[3]));
 }
+
+TEST(FluidScene, LatticesBeyondTheLimitsOrTheMemoryAreRefused) {
+  // 2^32 + 32 cells along x must not wrap around to 32.
+  EXPECT_NE(error_of(edit("size = [0.008, 0.008, 0.012]", "size = [2147483664.0, 0.008, 0.012]"))
+                .find("cells along an axis, more than the limit"),
+            std::string::npos);
+  // 10^4 cells per axis fit the axis limit, but 10^12 cells fit no machine here.
+  EXPECT_NE(error_of(edit("size = [0.008, 0.008, 0.012]", "size = [5.0, 5.0, 5.0]"))
+                .find("GiB, more than the"),
+            std::string::npos);
+}

@@ -64,3 +64,13 @@ TEST(RunScene, SyntaxErrorGivesTheLine) {
   const std::string msg = error_of("[run]\ndt = = 3\n");
   EXPECT_TRUE(std::regex_search(msg, std::regex(":2: "))) << msg;
 }
+
+TEST(RunScene, StepCountsBeyondTheLimitAreRefused) {
+  // 1e300 s would overflow the int64 step count.
+  EXPECT_NE(
+      error_of(edit("duration = 0.01", "duration = 1e300"))
+          .find("'run.duration': is 4e+303 time steps (run.dt), more than the limit of 1e+12"),
+      std::string::npos);
+  EXPECT_NE(error_of(edit("duration = 0.01", "duration = 1e300")).find("more than the limit"),
+            std::string::npos);
+}
