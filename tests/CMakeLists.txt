@@ -16,6 +16,20 @@ add_executable(endpoint_tests unit/endpoint_test.cpp)
 target_link_libraries(endpoint_tests PRIVATE porefrac_transport GTest::gtest_main Threads::Threads)
 add_test(NAME endpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh $<TARGET_FILE:endpoint_tests>)
 set_tests_properties(endpoint PROPERTIES LABELS unit TIMEOUT 60)
+# Hostile datagrams on every channel of a small fake run, on a real bus in a private namespace.
+add_executable(fuzz_tests unit/fuzz_test.cpp)
+target_link_libraries(fuzz_tests PRIVATE porefrac_transport GTest::gtest_main Threads::Threads)
+add_test(NAME endpoint_fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh $<TARGET_FILE:fuzz_tests>)
+set_tests_properties(endpoint_fuzz PROPERTIES LABELS unit TIMEOUT 60)
+# The same end to end: a real run of a scene, clean and flooded by a hostile publisher.
+add_executable(pf_hostile_publisher unit/hostile_publisher.cpp)
+target_link_libraries(pf_hostile_publisher PRIVATE porefrac_transport)
+add_test(NAME hostile_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/hostile_run.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} $<TARGET_FILE:pf_hostile_publisher>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/small_sphere.toml
+                 ${PROJECT_BINARY_DIR}/test_runs/hostile_run)
+set_tests_properties(hostile_run PROPERTIES LABELS integration TIMEOUT 120)
 
 add_executable(integration_tests integration/run_helpers.cpp integration/run_test.cpp
                integration/swap_test.cpp)

@@ -24,8 +24,20 @@ bool Endpoint::has(const std::string& channel, std::int64_t step) const {
 }
 
 void Endpoint::reject(const std::string& channel, const std::string& why) {
-  ++counters_.malformed;
-  std::cerr << "[" << options_.name << "] rejected message on " << channel << ": " << why << "\n";
+  const std::int64_t n = ++counters_.malformed;
+  if (n <= kLogFirst || n % kLogEvery == 0)
+    std::cerr << "[" << options_.name << "] rejected message on " << channel << ": " << why
+              << (n > kLogFirst ? " (" + std::to_string(n) + " rejected so far)" : "") << "\n";
+}
+
+void Endpoint::reject_noexcept(const std::string& channel, const char* what) noexcept {
+  const std::int64_t before = counters_.malformed;
+  try {
+    reject(channel, std::string("handler failed: ") + what);
+  } catch (...) {
+    // Out of memory even for the log line: the counter alone records it.
+    if (counters_.malformed == before) ++counters_.malformed;
+  }
 }
 
 void Endpoint::store(const std::string& channel, std::int64_t step,

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct EndpointOptions {
   std::uint64_t drop_seed = 1;
   double first_resend_s = 0.005;  // doubles after each request, capped at max_resend_s
   double max_resend_s = 0.5;
+  WireLimits limits = {};  // what a received datagram may hold (transport/limits.hpp)
 };
 
 // Thrown by await() when the give-up predicate fires or the timeout expires.
@@ -57,11 +59,16 @@ class Endpoint {
   Endpoint(const Endpoint&) = delete;
   Endpoint& operator=(const Endpoint&) = delete;
 
-  // Publishes and keeps the message so that a resend request can be answered.
+  // Publishes and keeps the message so that a resend request can be answered. Throws
+  // std::length_error for a message that receivers would refuse (above a WireLimits limit).
   template <class T>
   void publish(const std::string& channel, const T& msg) {
     std::vector<std::uint8_t> bytes(msg.getEncodedSize());
-    msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    if (msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())) !=
+        static_cast<int>(bytes.size()))
+      throw std::length_error("cannot encode the message for " + channel);
+    if (auto why = check_encoding<T>(bytes.data(), bytes.size(), options_.limits); !why.empty())
+      throw std::length_error("refusing to publish on " + channel + ": " + why);
     Kept& k = kept_[channel];
     k.step = step_of(msg);
     k.bytes = std::move(bytes);
@@ -81,7 +88,7 @@ class Endpoint {
     auto& box = boxes_[channel];
     auto it = box.messages.find(step);
     if (it == box.messages.end()) return std::nullopt;
-    T msg;
+    T msg{};  // these bytes passed check_encoding() and decoded once already in receive()
     msg.decode(it->second.data(), 0, static_cast<int>(it->second.size()));
     box.messages.erase(box.messages.begin(), std::next(it));
     box.floor = step;
@@ -109,6 +116,8 @@ class Endpoint {
 
  private:
   static constexpr int kQueueCapacity = 4096;
+  // Rejections logged in full; after that one line every kLogEvery (the counter has them all).
+  static constexpr std::int64_t kLogFirst = 50, kLogEvery = 1000;
   struct Kept {
     std::int64_t step = 0;
     std::vector<std::uint8_t> bytes;
@@ -118,20 +127,37 @@ class Endpoint {
     std::map<std::int64_t, std::vector<std::uint8_t>> messages;
   };
 
+  // Called by liblcm, from C code: nothing may unwind through it. An exception there skips
+  // liblcm's clean-up, leaves lcm_handle() marked as running (the next call aborts on liblcm's
+  // assertion `!lcm->in_handle`) and the datagram's ring-buffer slot unreleased.
   template <class T>
-  static void on_raw(const lcm::ReceiveBuffer* rbuf, const std::string& channel, Endpoint* self) {
-    self->receive<T>(rbuf, channel);
+  static void on_raw(const lcm::ReceiveBuffer* rbuf, const std::string& channel,
+                     Endpoint* self) noexcept {
+    try {
+      self->receive<T>(rbuf, channel);
+    } catch (const std::exception& e) {
+      self->reject_noexcept(channel, e.what());
+    } catch (...) {
+      self->reject_noexcept(channel, "unknown exception");
+    }
   }
 
+  // Every datagram is untrusted: its layout is checked against its size and the limits before
+  // anything is decoded, then it is decoded, then its run id and contents are checked.
   template <class T>
   void receive(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     if (faults_.drop_next()) {
       ++counters_.dropped;
       return;
     }
-    T msg;
-    if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
-      reject(channel, "failed to decode");
+    const std::size_t size = rbuf->data_size;
+    if (auto why = check_encoding<T>(rbuf->data, size, options_.limits); !why.empty()) {
+      reject(channel, why);
+      return;
+    }
+    T msg{};
+    if (auto why = decode_checked(msg, rbuf->data, size); !why.empty()) {
+      reject(channel, why);
       return;
     }
     if (msg.run_id != options_.run_id) {
@@ -150,6 +176,7 @@ class Endpoint {
   }
 
   void reject(const std::string& channel, const std::string& why);
+  void reject_noexcept(const std::string& channel, const char* what) noexcept;
   void store(const std::string& channel, std::int64_t step, const lcm::ReceiveBuffer* rbuf);
   void answer_resend(const porefrac::resend_t& req);
   void wait_until_present(const std::string& channel, std::int64_t step, double timeout_s,

@@ -1,10 +1,117 @@
 #include "transport/validate.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace porefrac::transport {
 namespace {
+
+// Walks an LCM encoding without decoding it. The first failure is kept and every later step
+// is a no-op, so a walker reads like the message's definition; counts read as 0 once failed.
+class Wire {
+ public:
+  Wire(const char* type, std::int64_t fingerprint, const void* data, std::size_t size,
+       const WireLimits& limits)
+      : type_(type), p_(static_cast<const std::uint8_t*>(data)), size_(size), limits_(limits) {
+    if (size_ > static_cast<std::uint64_t>(limits_.max_message_bytes))
+      fail(std::to_string(size_) + " bytes, above the limit of " +
+           std::to_string(limits_.max_message_bytes));
+    else if (size_ < 8)
+      fail("shorter than its 8-byte fingerprint");
+    else if (static_cast<std::int64_t>(be(8)) != fingerprint)
+      fail("wrong fingerprint");
+  }
+
+  // Fixed-size fields (`bytes` of them together).
+  void skip(std::size_t bytes, const char* what) {
+    if (!why_.empty()) return;
+    if (bytes > left())
+      return fail(std::string("truncated in ") + what + " (" + std::to_string(bytes) +
+                  " bytes needed, " + std::to_string(left()) + " left)");
+    at_ += bytes;
+  }
+
+  // An int32 count in 0..max whose `element_bytes` per element (at least) fit in what is left.
+  std::int32_t count(const char* what, std::int32_t max, std::size_t element_bytes) {
+    if (!why_.empty()) return 0;
+    if (left() < 4) {
+      skip(4, what);
+      return 0;
+    }
+    const auto n = static_cast<std::int32_t>(static_cast<std::uint32_t>(be(4)));
+    if (n < 0 || n > max) {
+      fail(std::string("count ") + what + " = " + std::to_string(n) + " outside 0.." +
+           std::to_string(max));
+      return 0;
+    }
+    const std::uint64_t needed = static_cast<std::uint64_t>(n) * element_bytes;
+    if (needed > left()) {
+      fail(std::string("count ") + what + " = " + std::to_string(n) + " needs " +
+           std::to_string(needed) + " bytes, " + std::to_string(left()) + " left");
+      return 0;
+    }
+    return n;
+  }
+
+  // An int32 length in 1..max_string_bytes (trailing NUL included), then that many bytes whose
+  // only NUL is the last.
+  void string(const char* what) {
+    if (!why_.empty()) return;
+    if (left() < 4) return skip(4, what);
+    const auto len = static_cast<std::int32_t>(static_cast<std::uint32_t>(be(4)));
+    if (len < 1 || len > limits_.max_string_bytes)
+      return fail(std::string("string ") + what + " has length " + std::to_string(len) +
+                  " outside 1.." + std::to_string(limits_.max_string_bytes));
+    if (static_cast<std::size_t>(len) > left())
+      return fail(std::string("string ") + what + " of length " + std::to_string(len) + " has " +
+                  std::to_string(left()) + " bytes left");
+    const auto* s = p_ + at_;
+    if (s[len - 1] != 0) return fail(std::string("string ") + what + " does not end in NUL");
+    if (std::memchr(s, 0, static_cast<std::size_t>(len - 1)))
+      return fail(std::string("string ") + what + " holds a NUL before its end");
+    at_ += static_cast<std::size_t>(len);
+  }
+
+  bool ok() const { return why_.empty(); }
+
+  // The reason, or "" when the walk used every byte.
+  std::string end() {
+    if (why_.empty() && at_ != size_)
+      fail(std::to_string(size_ - at_) + " bytes after the end of the message");
+    return why_;
+  }
+
+ private:
+  std::size_t left() const { return size_ - at_; }
+  // Reads `bytes` big-endian bytes and moves past them; the caller checked that they exist.
+  std::uint64_t be(std::size_t bytes) {
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < bytes; ++i) v = (v << 8) | p_[at_ + i];
+    at_ += bytes;
+    return v;
+  }
+  void fail(const std::string& why) {
+    if (why_.empty()) why_ = std::string(type_) + ": " + why;
+  }
+
+  const char* type_;
+  const std::uint8_t* p_;
+  std::size_t size_;
+  std::size_t at_ = 0;
+  const WireLimits& limits_;
+  std::string why_;
+};
+
+template <class T>
+Wire wire(const void* data, std::size_t size, const WireLimits& limits) {
+  return Wire(T::getTypeName(), T::getHash(), data, size, limits);
+}
+
+// Encoded sizes of the fixed-size pieces.
+constexpr std::size_t kI8 = 1, kI32 = 4, kI64 = 8, kF64 = 8, kVec3 = 3 * kF64, kQuat = 4 * kF64;
+constexpr std::size_t kEvent = 3 * kI32 + kF64 + kVec3 + 2 * kF64 + kI8;  // failure_event_t
 
 template <std::size_t N>
 bool all_finite(const std::vector<std::vector<double>>& rows) {
@@ -29,6 +136,119 @@ std::string check_count(int n, std::size_t actual, const char* what) {
 }
 
 }  // namespace
+
+template <>
+std::string check_encoding<porefrac::hello_t>(const void* data, std::size_t size,
+                                              const WireLimits& limits) {
+  Wire w = wire<porefrac::hello_t>(data, size, limits);
+  w.skip(kI64, "run_id");
+  w.string("role");
+  w.string("executable");
+  w.string("host");
+  w.skip(kI32, "pid");
+  const std::int32_t n = w.count("n_effects", limits.max_effects, 4 + 1);  // length, NUL
+  for (std::int32_t i = 0; i < n && w.ok(); ++i) w.string("effects");
+  return w.end();
+}
+
+template <>
+std::string check_encoding<porefrac::step_t>(const void* data, std::size_t size,
+                                             const WireLimits& limits) {
+  Wire w = wire<porefrac::step_t>(data, size, limits);
+  w.skip(kI64 + kI64 + kF64 + kI8, "run_id, step, time, command");
+  return w.end();
+}
+
+template <>
+std::string check_encoding<porefrac::shapes_t>(const void* data, std::size_t size,
+                                               const WireLimits& limits) {
+  Wire w = wire<porefrac::shapes_t>(data, size, limits);
+  w.skip(kI64, "run_id");
+  const std::size_t n =
+      w.count("n", limits.max_particles, kI32 + kI8 + kF64 + kI32 + kI32);  // id .. n_faces
+  w.skip(n * kI32, "id");
+  w.skip(n * kI8, "kind");
+  w.skip(n * kF64, "radius");
+  w.skip(n * kI32, "n_vertices");
+  w.skip(n * kI32, "n_faces");
+  const std::size_t nv = w.count("total_vertices", limits.max_vertices, kVec3);
+  w.skip(nv * kVec3, "vertices");
+  const std::size_t nf = w.count("face_data_size", limits.max_face_data, kI32);
+  w.skip(nf * kI32, "face_data");
+  w.skip(kI8 + kF64, "exchange, speed_scale");
+  return w.end();
+}
+
+template <>
+std::string check_encoding<porefrac::bonds_t>(const void* data, std::size_t size,
+                                              const WireLimits& limits) {
+  Wire w = wire<porefrac::bonds_t>(data, size, limits);
+  w.skip(kI64, "run_id");
+  const std::size_t n = w.count("n", limits.max_bonds, 5 * kI32 + kF64 + 2 * kVec3 + kF64);
+  w.skip(n * 5 * kI32, "id, particle_a, particle_b, face_a, face_b");
+  w.skip(n * kF64, "area");
+  w.skip(n * 2 * kVec3, "centre, normal");
+  w.skip(n * kF64, "gap");
+  return w.end();
+}
+
+template <>
+std::string check_encoding<porefrac::kinematics_t>(const void* data, std::size_t size,
+                                                   const WireLimits& limits) {
+  Wire w = wire<porefrac::kinematics_t>(data, size, limits);
+  w.skip(kI64 + kI64, "run_id, step");
+  const std::size_t n = w.count("n", limits.max_particles, kI32 + 3 * kVec3 + kQuat);
+  w.skip(n * kI32, "id");
+  w.skip(n * 3 * kVec3, "position, velocity, omega");
+  w.skip(n * kQuat, "orientation");
+  const std::size_t nb = w.count("n_broken", limits.max_bonds, kI32);
+  w.skip(nb * kI32, "broken");
+  return w.end();
+}
+
+template <>
+std::string check_encoding<porefrac::hydro_t>(const void* data, std::size_t size,
+                                              const WireLimits& limits) {
+  Wire w = wire<porefrac::hydro_t>(data, size, limits);
+  w.skip(kI64 + kI64, "run_id, step");
+  const std::size_t n = w.count("n", limits.max_particles, kI32 + 2 * kVec3);
+  w.skip(n * kI32, "id");
+  w.skip(n * 2 * kVec3, "force, torque");
+  return w.end();
+}
+
+template <>
+std::string check_encoding<porefrac::done_t>(const void* data, std::size_t size,
+                                             const WireLimits& limits) {
+  Wire w = wire<porefrac::done_t>(data, size, limits);
+  w.skip(kI64 + kI64, "run_id, step");
+  w.string("role");
+  w.skip(kI64 + kI8, "checksum, health");
+  w.string("detail");
+  w.skip(kI32 + 2 * kF64 + 5 * kI64, "n_failures .. resends");
+  return w.end();
+}
+
+template <>
+std::string check_encoding<porefrac::failure_t>(const void* data, std::size_t size,
+                                                const WireLimits& limits) {
+  Wire w = wire<porefrac::failure_t>(data, size, limits);
+  w.skip(kI64 + kI64, "run_id, step");
+  const std::size_t n = w.count("n", limits.max_bonds, kEvent);
+  w.skip(n * kEvent, "events");
+  return w.end();
+}
+
+template <>
+std::string check_encoding<porefrac::resend_t>(const void* data, std::size_t size,
+                                               const WireLimits& limits) {
+  Wire w = wire<porefrac::resend_t>(data, size, limits);
+  w.skip(kI64, "run_id");
+  w.string("channel");
+  w.skip(kI64, "step");
+  w.string("requester");
+  return w.end();
+}
 
 std::string validate(const porefrac::hello_t& m) {
   if (m.role.empty()) return "empty role";

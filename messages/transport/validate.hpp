@@ -1,6 +1,11 @@
 #pragma once
-// Structural checks on decoded messages: consistent sizes and finite numbers.
+// Checks on received messages, in two stages (messages/PROTOCOL.md, "Validation"):
+//  - check_encoding<T>() walks the raw bytes of a datagram before anything is decoded: size,
+//    fingerprint, every count and string length against the bytes left and the WireLimits;
+//  - validate() checks the decoded message: consistent sizes and finite numbers.
 // Each returns an empty string when the message is acceptable, else the reason.
+#include <cstddef>
+#include <exception>
 #include <string>
 
 #include "porefrac/bonds_t.hpp"
@@ -12,8 +17,51 @@
 #include "porefrac/resend_t.hpp"
 #include "porefrac/shapes_t.hpp"
 #include "porefrac/step_t.hpp"
+#include "transport/limits.hpp"
 
 namespace porefrac::transport {
+
+// The encoded layout of a T (LCM: 8-byte fingerprint, then the fields big-endian; a string is an
+// int32 length that counts its trailing NUL, then the bytes; an array's length is an earlier
+// int32 field) fits exactly in `size` bytes, with every count in 0..its limit and every string
+// of length 1..max_string_bytes ending in its only NUL. Only then may T::decode() run.
+template <class T>
+std::string check_encoding(const void* data, std::size_t size, const WireLimits& limits = {});
+template <>
+std::string check_encoding<porefrac::hello_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::step_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::shapes_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::bonds_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::kinematics_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::hydro_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::done_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::failure_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::resend_t>(const void*, std::size_t, const WireLimits&);
+
+// Decodes bytes that passed check_encoding<T>(); anything the generated decoder reports or
+// throws becomes the reason (empty: decoded, every byte used).
+template <class T>
+std::string decode_checked(T& msg, const void* data, std::size_t size) {
+  int used = -1;
+  try {
+    used = msg.decode(data, 0, static_cast<int>(size));
+  } catch (const std::exception& e) {
+    return std::string("decoder threw: ") + e.what();
+  } catch (...) {
+    return "decoder threw";
+  }
+  if (used < 0) return "failed to decode";
+  if (static_cast<std::size_t>(used) != size) return "decoded size disagrees with the datagram";
+  return "";
+}
 
 std::string validate(const porefrac::hello_t& m);
 std::string validate(const porefrac::step_t& m);

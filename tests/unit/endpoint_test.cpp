@@ -1,9 +1,11 @@
 // The transport endpoint on a real LCM bus (run inside a private network namespace by ctest):
-// run-id filtering, malformed and stale messages, fault injection and resend on timeout.
+// run-id filtering, malformed and stale messages, the run's limits, fault injection and resend
+// on timeout. Hostile traffic on every channel is in fuzz_test.cpp.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
 #include <thread>
 
 #include "transport/endpoint.hpp"
@@ -126,4 +128,26 @@ TEST(Endpoint, FaultInjectionDropsTheRequestedFraction) {
   poll_for(rx, 100);
   const double fraction = static_cast<double>(rx.counters().dropped) / n;
   EXPECT_NEAR(fraction, 0.3, 0.08);  // binomial: 4 standard deviations
+}
+
+TEST(Endpoint, RunLimitsApplyToWhatIsReceivedAndPublished) {
+  auto small = opts("small", 6);
+  small.limits.max_particles = 1;
+  Endpoint tx(opts("tx", 6)), rx(small);
+  rx.listen<hydro_t>("T_HYDRO");
+  hydro_t h{};
+  h.run_id = 6;
+  h.step = 0;
+  h.n = 2;
+  h.id = {0, 1};
+  h.force = h.torque = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  tx.publish("T_HYDRO", h);  // within the default limits
+  poll_for(rx, 100);
+  EXPECT_EQ(rx.counters().malformed, 1);  // not within rx's
+  EXPECT_FALSE(rx.has("T_HYDRO", 0));
+  EXPECT_THROW(rx.publish("T_HYDRO", h), std::length_error);  // nobody like rx would take it
+  h.n = 1;
+  h.id = {0};
+  h.force = h.torque = {{0.0, 0.0, 0.0}};
+  EXPECT_NO_THROW(rx.publish("T_HYDRO", h));
 }
