@@ -13,6 +13,9 @@ add_library(porefrac_lbm_lib
   scene/fluid_spec.cpp
   scene/fluid_boundaries.cpp
   scene/fluid_scene.cpp)
+# The vector kernels are compiled for AVX-512 / AVX2, which bring FMA: keep a * b + c rounded
+# twice, as in the scalar code, so every instruction set gives the same bits.
+set_source_files_properties(collide_stream.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(porefrac_lbm_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(porefrac_lbm_lib PUBLIC porefrac_transport porefrac_run
                       OpenMP::OpenMP_CXX)

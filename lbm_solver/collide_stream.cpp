@@ -1,7 +1,10 @@
 #include "collide_stream.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <variant>
+
+#include "simd.hpp"
 
 namespace porefrac::lbm {
 namespace {
@@ -69,17 +72,98 @@ bool mixed_row(Grid<T>& g, int j, int k, const Kernel<T, Op>& r, double tau, con
   return ok;
 }
 
+// fluid_row on V::kWidth cells at a time (needs nx >= the width): the same expressions on
+// vectors, so the same bits. Stores into the cache-line aligned part of the row bypass the
+// caches (no read for ownership of next: 240 B per double update instead of 360); the first
+// and last vector of the row are stored normally and may overlap their neighbours, which
+// writes the same values twice.
+template <class V, class T, class Op, bool Forced>
+[[gnu::always_inline]] inline bool simd_row(Grid<T>& g, std::size_t c0, const Op& op, double tau,
+                                            const T accel_s[3]) {
+  constexpr int W = V::kWidth;
+  const typename Op::template Rates<V> rates = op.template rates<V>(tau);
+  const V accel[3] = {V(accel_s[0]), V(accel_s[1]), V(accel_s[2])};
+  const T* src[kQ];
+  T* dst[kQ];
+  for (int q = 0; q < kQ; ++q) {
+    src[q] = g.f.data() + q * g.cells + c0 - g.offset[q];
+    dst[q] = g.next.data() + q * g.cells + c0;
+  }
+  constexpr unsigned kAll = (1u << W) - 1;
+  unsigned ok = kAll;
+  auto cells = [&](int x, bool streamed) __attribute__((always_inline)) {
+    V fi[kQ], delta[kQ], rho, m[3], u[3];
+    for (int q = 0; q < kQ; ++q) fi[q] = V::load(src[q] + x);
+    moments(fi, rho, m);
+    fluid_velocity<V, Forced>(rho, m, accel, u);
+    const V uu = dot(u, u);
+    ok &= in_range(rho, T(kMinDensity), T(kMaxDensity), uu, T(kMaxSpeed * kMaxSpeed));
+    Op::template delta<V, Forced>(fi, rho, u, accel, rates, delta);
+    for (int q = 0; q < kQ; ++q) {
+      const V out = fi[q] + delta[q];
+      if (streamed)
+        stream(dst[q] + x, out);
+      else
+        out.store(dst[q] + x);
+    }
+  };
+  const int nx = g.nx;
+  const int first = static_cast<int>((W - c0 % W) % W);  // first cell on a vector boundary
+  if (first > 0) cells(0, false);
+  int x = first;
+  for (; x + W <= nx; x += W) cells(x, true);
+  if (x < nx) cells(nx - W, false);
+  __builtin_ia32_sfence();  // the streamed stores are visible before the step ends
+  return ok == kAll;
+}
+
+// The vector rows, one per instruction set; chosen at run time (see row_kind).
 template <class T, class Op, bool Forced>
-bool update(Grid<T>& g, const Kernel<T, Op>& r, double tau, const Coverage& cov,
+[[gnu::target("avx512f,avx512dq"), gnu::flatten]] bool fluid_row_avx512(Grid<T>& g, std::size_t c0,
+                                                                        const Op& op, double tau,
+                                                                        const T accel[3]) {
+  return simd_row<Simd<T, 64 / sizeof(T)>, T, Op, Forced>(g, c0, op, tau, accel);
+}
+template <class T, class Op, bool Forced>
+[[gnu::target("avx2"), gnu::flatten]] bool fluid_row_avx2(Grid<T>& g, std::size_t c0, const Op& op,
+                                                          double tau, const T accel[3]) {
+  return simd_row<Simd<T, 32 / sizeof(T)>, T, Op, Forced>(g, c0, op, tau, accel);
+}
+
+// 2: AVX-512 (F and DQ), 1: AVX2 (neither enables FMA, which would change the rounding), 0: the
+// compiler's vectorisation of fluid_row. The vector rows need a row at least as wide as a
+// vector.
+std::atomic<bool> vector_rows{true};
+
+template <class T>
+int row_kind(const Grid<T>& g) {
+  if (!vector_rows.load(std::memory_order_relaxed)) return 0;
+  static const int isa = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") ? 2
+                         : __builtin_cpu_supports("avx2")                                        ? 1
+                                                          : 0;
+  if (isa == 2 && g.nx >= static_cast<int>(64 / sizeof(T))) return 2;
+  if (isa >= 1 && g.nx >= static_cast<int>(32 / sizeof(T))) return 1;
+  return 0;
+}
+
+template <class T, class Op, bool Forced>
+bool update(Grid<T>& g, const Kernel<T, Op>& r, const Op& op, double tau, const Coverage& cov,
             const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads) {
   bool healthy = true;
   const bool any_solid = !cov.links.empty();
+  const int kind = row_kind(g);
 #pragma omp parallel for collapse(2) schedule(static) reduction(&& : healthy)
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j) {
-      const bool ok = any_solid && cov.row_has_solid[j + g.ny * k]
-                          ? mixed_row<T, Op, Forced>(g, j, k, r, tau, cov, p, loads)
-                          : fluid_row<T, Op, Forced>(g, g.index(0, j, k), r);
+      bool ok;
+      if (any_solid && cov.row_has_solid[j + g.ny * k])
+        ok = mixed_row<T, Op, Forced>(g, j, k, r, tau, cov, p, loads);
+      else if (kind == 2)
+        ok = fluid_row_avx512<T, Op, Forced>(g, g.index(0, j, k), op, tau, r.accel);
+      else if (kind == 1)
+        ok = fluid_row_avx2<T, Op, Forced>(g, g.index(0, j, k), op, tau, r.accel);
+      else
+        ok = fluid_row<T, Op, Forced>(g, g.index(0, j, k), r);
       healthy = healthy && ok;
     }
   g.swap();
@@ -99,8 +183,8 @@ StepResult collide_stream(Grid<T>& g, const UpdateOptions& opt, const Coverage& 
         const Kernel<T, Op> r{op.template rates<T>(opt.tau),
                               {static_cast<T>(opt.accel[0]), static_cast<T>(opt.accel[1]),
                                static_cast<T>(opt.accel[2])}};
-        return forced ? update<T, Op, true>(g, r, opt.tau, cov, p, loads)
-                      : update<T, Op, false>(g, r, opt.tau, cov, p, loads);
+        return forced ? update<T, Op, true>(g, r, op, opt.tau, cov, p, loads)
+                      : update<T, Op, false>(g, r, op, opt.tau, cov, p, loads);
       },
       opt.collision);
   return StepResult{ok};
@@ -110,6 +194,10 @@ template StepResult collide_stream(Grid<float>&, const UpdateOptions&, const Cov
                                    const std::vector<ParticleMotion>&, std::vector<LinkLoad>&);
 template StepResult collide_stream(Grid<double>&, const UpdateOptions&, const Coverage&,
                                    const std::vector<ParticleMotion>&, std::vector<LinkLoad>&);
+
+void allow_vector_rows(bool allow) {
+  vector_rows.store(allow, std::memory_order_relaxed);
+}
 
 void sum_loads(const Coverage& cov, const std::vector<LinkLoad>& loads, std::size_t n_particles,
                std::vector<LinkLoad>& per_particle) {

@@ -1,6 +1,10 @@
 #include "grid.hpp"
 
 namespace porefrac::lbm {
+namespace {
+template <class T>
+constexpr std::size_t kLineValues = 64 / sizeof(T);
+}
 
 template <class T>
 Grid<T>::Grid(int nx_, int ny_, int nz_)
@@ -10,7 +14,8 @@ Grid<T>::Grid(int nx_, int ny_, int nz_)
       sx(nx_ + 2),
       sy(ny_ + 2),
       sz(nz_ + 2),
-      cells(static_cast<std::size_t>(sx) * sy * sz),
+      cells((static_cast<std::size_t>(sx) * sy * sz + kLineValues<T> - 1) / kLineValues<T> *
+            kLineValues<T>),
       f(kQ * cells, T(0)),
       next(kQ * cells, T(0)) {
   for (int q = 0; q < kQ; ++q)

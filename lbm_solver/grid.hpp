@@ -4,24 +4,45 @@
 // are never collided; boundary conditions fill the populations they send into the box.
 // Lattice coordinates: interior cell (i, j, k), 0-based, has its centre at (i+.5, j+.5, k+.5);
 // the box faces lie at 0 and n along each axis.
+// Each direction's plane starts on a 64-byte boundary (cells is rounded up to a multiple of
+// 64 bytes' worth of values), so a cell lies at the same offset within its cache line in every
+// plane and the kernel can store whole aligned vectors (non-temporally) in all of them.
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 #include "lattice.hpp"
 
 namespace porefrac::lbm {
 
+// Allocates on 64-byte boundaries (one cache line, one AVX-512 vector).
+template <class T>
+struct CacheAligned {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  CacheAligned() = default;
+  template <class U>
+  CacheAligned(const CacheAligned<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlign); }
+  template <class U>
+  bool operator==(const CacheAligned<U>&) const {
+    return true;
+  }
+};
+
 template <class T>
 class Grid {
  public:
   Grid(int nx, int ny, int nz);
 
-  int nx, ny, nz;  // interior cells
-  int sx, sy, sz;  // padded extents
-  std::size_t cells;
-  std::vector<T> f, next;                   // f[q * cells + cell]: post-collision populations
+  int nx, ny, nz;     // interior cells
+  int sx, sy, sz;     // padded extents
+  std::size_t cells;  // values per direction plane: sx * sy * sz rounded up to 64 bytes
+  using Storage = std::vector<T, CacheAligned<T>>;
+  Storage f, next;                          // f[q * cells + cell]: post-collision populations
   std::array<std::ptrdiff_t, kQ> offset{};  // index shift of e_q
 
   std::size_t index(int i, int j, int k) const {  // interior 0-based coordinates, -1..n allowed

@@ -5,6 +5,10 @@
 // order of operations.
 #include <array>
 
+// On the lattice's small templates: the vector kernels (collide_stream.cpp) are compiled for a
+// wider instruction set than their callees and only get registers if these are inlined.
+#define PF_INLINE [[gnu::always_inline]] inline
+
 namespace porefrac::lbm {
 
 inline constexpr int kQ = 15;
@@ -28,17 +32,17 @@ inline constexpr double kCs2 = 1.0 / 3.0;  // speed of sound squared (c = 1)
 
 // e_q . v and v . v.
 template <class T>
-inline T e_dot(int q, const T v[3]) {
+PF_INLINE T e_dot(int q, const T v[3]) {
   return T(kE[q][0]) * v[0] + T(kE[q][1]) * v[1] + T(kE[q][2]) * v[2];
 }
 template <class T>
-inline T dot(const T a[3], const T b[3]) {
+PF_INLINE T dot(const T a[3], const T b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 // Second-order equilibrium of direction q from eu = e_q.u and uu = u.u.
 template <class T>
-inline T equilibrium(int q, T rho, T eu, T uu) {
+PF_INLINE T equilibrium(int q, T rho, T eu, T uu) {
   return T(kW[q]) * rho * (T(1) + T(3) * eu + T(4.5) * eu * eu - T(1.5) * uu);
 }
 inline double equilibrium(int q, double rho, double ux, double uy, double uz) {
@@ -46,14 +50,14 @@ inline double equilibrium(int q, double rho, double ux, double uy, double uz) {
   return equilibrium(q, rho, e_dot(q, u), dot(u, u));
 }
 template <class T>
-inline void equilibria(T rho, const T u[3], T feq[kQ]) {
+PF_INLINE void equilibria(T rho, const T u[3], T feq[kQ]) {
   const T uu = dot(u, u);
   for (int q = 0; q < kQ; ++q) feq[q] = equilibrium(q, rho, e_dot(q, u), uu);
 }
 
 // Density and momentum sum_q f_q (1, e_q), summed in direction order.
 template <class T>
-inline void moments(const T* fi, T& rho, T m[3]) {
+PF_INLINE void moments(const T* fi, T& rho, T m[3]) {
   rho = T(0);
   m[0] = m[1] = m[2] = T(0);
   for (int q = 0; q < kQ; ++q) {
@@ -64,7 +68,7 @@ inline void moments(const T* fi, T& rho, T m[3]) {
   }
 }
 template <class T>
-inline T density(const T* fi) {
+PF_INLINE T density(const T* fi) {
   T rho = T(0);
   for (int q = 0; q < kQ; ++q) rho += fi[q];
   return rho;

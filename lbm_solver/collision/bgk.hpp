@@ -28,13 +28,13 @@ struct Bgk {
     T omega;
   };
   template <class T>
-  Rates<T> rates(double tau) const {
+  PF_INLINE Rates<T> rates(double tau) const {
     return {static_cast<T>(1.0 / tau)};
   }
 
   template <class T, bool Forced>
-  static void delta(const T* fi, T rho, const T u[3], const T accel[3], const Rates<T>& r,
-                    T* delta) {
+  PF_INLINE static void delta(const T* fi, T rho, const T u[3], const T accel[3], const Rates<T>& r,
+                              T* delta) {
     T feq[kQ], src[kQ];
     equilibria(rho, u, feq);
     guo_source<T, Forced>(rho, u, accel, r.omega, r.omega, src);

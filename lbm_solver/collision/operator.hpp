@@ -21,7 +21,7 @@ namespace porefrac::lbm {
 
 // u = (m + rho a / 2) / rho.
 template <class T, bool Forced>
-inline void fluid_velocity(T rho, const T m[3], const T accel[3], T u[3]) {
+PF_INLINE void fluid_velocity(T rho, const T m[3], const T accel[3], T u[3]) {
   const T inv = T(1) / rho;
   for (int a = 0; a < 3; ++a) u[a] = (Forced ? m[a] + T(0.5) * rho * accel[a] : m[a]) * inv;
 }
@@ -29,8 +29,8 @@ inline void fluid_velocity(T rho, const T m[3], const T accel[3], T u[3]) {
 // Guo's source for force density rho a; its even part relaxes with omega_even, its odd part
 // with omega_odd. Zero without a force (still added, so the sum is the same expression).
 template <class T, bool Forced>
-inline void guo_source(T rho, const T u[3], const T accel[3], T omega_even, T omega_odd,
-                       T src[kQ]) {
+PF_INLINE void guo_source(T rho, const T u[3], const T accel[3], T omega_even, T omega_odd,
+                          T src[kQ]) {
   for (int q = 0; q < kQ; ++q) src[q] = T(0);
   if constexpr (Forced) {
     const T F[3] = {rho * accel[0], rho * accel[1], rho * accel[2]};

@@ -2,6 +2,12 @@
 // moments of the equilibrium (eq. 4) that make the scheme recover Navier-Stokes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "boundary.hpp"
+#include "collide_stream.hpp"
 #include "lattice.hpp"
 
 using namespace porefrac::lbm;
@@ -53,5 +59,49 @@ TEST(Lattice, EquilibriumMomentsUpToSecondOrder) {
     EXPECT_NEAR(m1[a], rho * u[a], 1e-14);
     for (int b = 0; b < 3; ++b)
       EXPECT_NEAR(m2[a][b], rho * ((a == b ? 1.0 / 3.0 : 0.0) + u[a] * u[b]), 1e-14) << a << b;
+  }
+}
+
+namespace {
+// A periodic box with a perturbed forced flow, n steps, vector rows on or off; nx = 21 is no
+// multiple of a vector, so rows have a head and a tail that overlap the aligned part.
+template <class T>
+std::vector<T> forced_box(const Collision& c, bool vector_rows, int n) {
+  allow_vector_rows(vector_rows);
+  Grid<T> g(21, 6, 5);
+  for (int q = 0; q < kQ; ++q)
+    for (std::size_t cell = 0; cell < g.cells; ++cell)
+      g.at(q, cell) *= static_cast<T>(1.0 + 0.01 * std::sin(0.37 * cell + q));
+  BoundarySetup s;
+  for (auto& f : s.faces) f = Periodic{};
+  const Boundaries b(g, s);
+  UpdateOptions o;
+  o.collision = c;
+  o.tau = 0.7;
+  o.accel[0] = 1e-5;
+  o.accel[2] = -3e-6;
+  const Coverage cov;
+  std::vector<LinkLoad> loads;
+  for (int step = 0; step < n; ++step) {
+    b.apply(g);
+    EXPECT_TRUE(collide_stream(g, o, cov, {}, loads).healthy);
+  }
+  allow_vector_rows(true);
+  std::vector<T> interior;
+  for (int q = 0; q < kQ; ++q)
+    for (int k = 0; k < g.nz; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) interior.push_back(g.at(q, g.index(i, j, k)));
+  return interior;
+}
+}  // namespace
+
+TEST(Lattice, VectorRowsGiveTheBitsOfThePortableLoop) {
+  for (const Collision& c : {Collision{Bgk{}}, Collision{Trt{}}}) {
+    const auto d0 = forced_box<double>(c, false, 12), d1 = forced_box<double>(c, true, 12);
+    ASSERT_EQ(d0.size(), d1.size());
+    EXPECT_EQ(std::memcmp(d0.data(), d1.data(), d0.size() * sizeof(double)), 0);
+    const auto f0 = forced_box<float>(c, false, 12), f1 = forced_box<float>(c, true, 12);
+    EXPECT_EQ(std::memcmp(f0.data(), f1.data(), f0.size() * sizeof(float)), 0);
   }
 }
