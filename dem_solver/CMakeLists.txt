@@ -10,7 +10,6 @@ add_library(porefrac_dem_lib
   scene/solid_scene.cpp
   shapes/polyhedron.cpp
   shapes/mass_properties.cpp
-  contact/geometry.cpp
   contact/features.cpp
   contact/contact_law.cpp
   contact/linear_spring.cpp

@@ -1,4 +1,7 @@
 #include "integrator.hpp"
+
+#include <algorithm>
+
 #include "parallel.hpp"
 
 namespace porefrac::dem {
@@ -18,8 +21,10 @@ void free_rotation(Quat& q, const Vec3& inertia, const Vec3& L, double dt) {
     const double theta = lb[k] / inertia[k] * h;
     Vec3 axis = Vec3::Zero();
     axis[k] = theta;
-    q = q * turn(axis);
-    lb = turn(-axis) * lb;
+    const Quat t = turn(axis);
+    q = q * t;
+    // turn(-axis) is the conjugate, bit for bit (the identity stays the identity).
+    lb = (t.vec().isZero(0.0) ? t : t.conjugate()) * lb;
   };
   sub(0, 0.5 * dt);
   sub(1, 0.5 * dt);
@@ -33,7 +38,10 @@ void free_rotation(Quat& q, const Vec3& inertia, const Vec3& L, double dt) {
 
 void integrate(Bodies& b, const Loads& loads, double dt) {
   const long n = static_cast<long>(b.size());
-#pragma omp parallel for schedule(static) if (n_items_parallel(n))
+  const long cores = std::count_if(b.shape.begin(), b.shape.end(), [](int s) { return s >= 0; });
+  const double work = kIntegrateSphereNs * static_cast<double>(n - cores) +
+                      kIntegrateCoreNs * static_cast<double>(cores);
+#pragma omp parallel for schedule(static) if (worth_parallel(work))
   for (long i = 0; i < n; ++i) {
     const std::uint8_t fix = b.fixed[i];
     for (int a = 0; a < 3; ++a)

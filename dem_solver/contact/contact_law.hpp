@@ -41,4 +41,20 @@ inline Vec3 point_velocity(const Bodies& b, std::size_t i, const Vec3& p) {
 // the stored displacement of `key` or zero for a new point.
 Vec3 find_spring(const std::vector<Spring>& old, std::uint32_t key);
 
+// The same for springs kept in emission order (ascending emission_rank) and points that come in
+// that order: one merge pass over both.
+class SpringMatcher {
+ public:
+  explicit SpringMatcher(const std::vector<Spring>& old) : old_(old) {}
+  Vec3 next(std::uint32_t key) {
+    const std::uint32_t rank = emission_rank(key);
+    while (k_ < old_.size() && emission_rank(old_[k_].key) < rank) ++k_;
+    return k_ < old_.size() && old_[k_].key == key ? old_[k_].xi : Vec3::Zero();
+  }
+
+ private:
+  const std::vector<Spring>& old_;
+  std::size_t k_ = 0;
+};
+
 }  // namespace porefrac::dem

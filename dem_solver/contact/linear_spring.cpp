@@ -24,24 +24,7 @@ std::unique_ptr<ContactLaw> LinearSpring::read(const scene::TableReader& t, cons
 
 Vec3 LinearSpring::force(const ContactPoint& c, const Vec3& v_rel, double m, double dt,
                          Vec3& xi) const {
-  const Vec3& n = c.normal;
-  const double vn = v_rel.dot(n);
-  // No cut-off at zero force, so the rebound matches the analytic restitution.
-  const double fn = kn * c.overlap - 2.0 * zeta * std::sqrt(m * kn) * vn;
-  Vec3 force = fn * n;
-  if (kt <= 0.0) return force;
-  // Keep the spring in the current tangent plane (rotate it with the contact, same length).
-  const double len = xi.norm();
-  xi -= xi.dot(n) * n;
-  if (const double l2 = xi.norm(); l2 > 0.0) xi *= len / l2;
-  xi += (v_rel - vn * n) * dt;
-  Vec3 ft = -kt * xi;
-  const double cap = mu * std::abs(fn);
-  if (const double f = ft.norm(); f > cap) {
-    ft *= cap / f;
-    xi = -ft / kt;
-  }
-  return force + ft;
+  return point_force(c, v_rel, dashpot(m), dt, xi);
 }
 
 }  // namespace porefrac::dem

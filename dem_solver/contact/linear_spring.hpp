@@ -3,6 +3,7 @@
 // by the normal restitution coefficient, tangential spring K_t with history, Coulomb cap
 // |F_t| <= mu |F_n|.
 #include <algorithm>
+#include <cmath>
 
 #include "contact/contact_law.hpp"
 #include "contact/law_keys.hpp"
@@ -31,6 +32,31 @@ class LinearSpring final : public ContactLaw {
   double kt;    // N/m (0: frictionless)
   double mu;    // friction coefficient
   double zeta;  // damping ratio of the normal dashpot
+
+  // force() for the dashpot coefficient of the pair, dashpot(m) = 2 zeta sqrt(m K_n): inline,
+  // for loops over the points of one pair.
+  double dashpot(double m) const { return 2.0 * zeta * std::sqrt(m * kn); }
+  Vec3 point_force(const ContactPoint& c, const Vec3& v_rel, double dashpot, double dt,
+                   Vec3& xi) const {
+    const Vec3& n = c.normal;
+    const double vn = v_rel.dot(n);
+    // No cut-off at zero force, so the rebound matches the analytic restitution.
+    const double fn = kn * c.overlap - dashpot * vn;
+    Vec3 force = fn * n;
+    if (kt <= 0.0) return force;
+    // Keep the spring in the current tangent plane (rotate it with the contact, same length).
+    const double len = xi.norm();
+    xi -= xi.dot(n) * n;
+    if (const double l2 = xi.norm(); l2 > 0.0) xi *= len / l2;
+    xi += (v_rel - vn * n) * dt;
+    Vec3 ft = -kt * xi;
+    const double cap = mu * std::abs(fn);
+    if (const double f = ft.norm(); f > cap) {
+      ft *= cap / f;
+      xi = -ft / kt;
+    }
+    return force + ft;
+  }
 };
 
 }  // namespace porefrac::dem

@@ -88,7 +88,7 @@ void CohesionEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
   force_.assign(n, Vec3::Zero());
   state_.resize(n);
   breaks_.assign(n, 0);
-#pragma omp parallel for schedule(static) if (n_items_parallel(n))
+#pragma omp parallel for schedule(static) if (worth_parallel(n, kBondNs))
   for (long k = 0; k < n; ++k) {
     if (!bonds_.intact[k]) continue;
     const BondState s = bond_state(b, bonds_, k);

@@ -1,10 +1,11 @@
 #include "effects/particle_contact.hpp"
-#include "parallel.hpp"
 
 #include <algorithm>
 
 #include "contact/law_registry.hpp"
+#include "contact/linear_spring.hpp"
 #include "model.hpp"
+#include "parallel.hpp"
 
 namespace porefrac::dem {
 
@@ -25,44 +26,163 @@ void ParticleContactEffect::rebuild(const Bodies& b) {
   }
 }
 
-void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
-  world_.update(b);
-  if (list_.stale(b)) rebuild(b);
+namespace {
+
+// Margin of the candidate feature lists, as a fraction of the smallest dilation radius of the
+// spheropolyhedra (at most the Verlet skin): wider lists are remade less often but hold more
+// feature pairs that do not touch. On the benchmark's bonded prisms 0.1 to 0.5 give the same
+// lists (about 1.5 candidates per contact point: the tiling leaves many feature pairs at exactly
+// 2 R), 1.0 lists 17 % more and 2.0 80 % more.
+constexpr double kMarginFraction = 0.5;
+
+// Per-thread buffers of the pair loop, kept between pairs and substeps (no allocation once warm).
+struct PairScratch {
+  std::vector<ContactPoint> points;
+  std::vector<Spring> next;
+};
+
+// Force, torques and springs of pair (i, j) from its contact points; force(c, v_rel, xi) is the
+// law at one point (inlined for the linear spring).
+template <class Force>
+void pair_loads(const Bodies& b, int i, int j, const std::vector<ContactPoint>& points,
+                const std::vector<Spring>& old, std::vector<Spring>& next, const Force& force,
+                Vec3& force_i, Vec3& torque_i, Vec3& torque_j) {
+  // Local copies: the stores below could alias the body arrays for the compiler.
+  const Vec3 x_i = b.x[i], x_j = b.x[j], v_i = b.v[i], v_j = b.v[j];
+  const Vec3 w_i = b.omega[i], w_j = b.omega[j];
+  SpringMatcher springs(old);
+  next.resize(points.size());
+  Vec3 f_sum = Vec3::Zero(), t_i = Vec3::Zero(), t_j = Vec3::Zero();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const ContactPoint& c = points[k];
+    Vec3 xi = springs.next(c.key);
+    // point_velocity of i minus that of j
+    const Vec3 v_rel = (v_i + w_i.cross(c.point - x_i)) - (v_j + w_j.cross(c.point - x_j));
+    const Vec3 f = force(c, v_rel, xi);
+    f_sum += f;
+    t_i += (c.point - x_i).cross(f);
+    t_j -= (c.point - x_j).cross(f);
+    next[k] = {c.key, xi};
+  }
+  force_i = f_sum;
+  torque_i = t_i;
+  torque_j = t_j;
+}
+
+}  // namespace
+
+bool ParticleContactEffect::candidates_stale(const Bodies& b) const {
+  if (x_ref_.size() != b.size()) return true;
+  const double limit = 0.5 * margin_;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (!b.is_sphere(i) &&
+        displacement_bound(b, i, x_ref_[i], q_ref_[i], b.bound[i] + reach_) > limit)
+      return true;
+  return false;
+}
+
+void ParticleContactEffect::find_candidates(const Bodies& b) {
+  if (margin_ < 0.0) {
+    double rmin = kNoLimit, rmax = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      rmax = std::max(rmax, b.radius[i]);
+      if (!b.is_sphere(i)) rmin = std::min(rmin, b.radius[i]);
+    }
+    const bool cores = rmin < kNoLimit && rmin > 0.0;
+    margin_ = std::min(list_.skin(), kMarginFraction * (cores ? rmin : list_.skin()));
+    reach_ = rmax + margin_;
+  }
+  ++candidate_builds_;
+  world_.update(b, true);
+  x_ref_ = b.x;
+  q_ref_ = b.q;
   const auto& pairs = list_.pairs();
   const long np = static_cast<long>(pairs.size());
-  force_.assign(pairs.size(), Vec3::Zero());
-  torque_i_.assign(pairs.size(), Vec3::Zero());
-  torque_j_.assign(pairs.size(), Vec3::Zero());
-#pragma omp parallel for schedule(dynamic, 64) if (n_items_parallel(np))
+  candidates_.resize(pairs.size());
+#pragma omp parallel for schedule(dynamic, 256) if (worth_parallel(np, kCandidateSearchNs))
   for (long p = 0; p < np; ++p) {
     const auto [i, j] = pairs[p];
-    thread_local std::vector<ContactPoint> points;
-    points.clear();
-    pair_contacts(b, world_, i, j, points);
-    if (points.empty() && springs_[p].empty()) continue;
+    if (b.is_sphere(i) || b.is_sphere(j))
+      candidates_[p].clear();
+    else
+      poly_candidates(b, world_, i, j, margin_, candidates_[p]);
+  }
+  active_.clear();
+  double work = 0.0;
+  for (long p = 0; p < np; ++p) {
+    const auto [i, j] = pairs[p];
+    if (b.is_sphere(i) || b.is_sphere(j)) {
+      work += kSpherePairNs;
+    } else if (!candidates_[p].empty()) {
+      work += kCandidateNs * static_cast<double>(candidates_[p].size());
+    } else {
+      springs_[p].clear();  // out of reach until the next search
+      continue;
+    }
+    active_.push_back(static_cast<int>(p));
+  }
+  parallel_ = worth_parallel(work);
+}
+
+void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
+  world_.update(b, false);
+  if (list_.stale(b)) {
+    rebuild(b);
+    find_candidates(b);
+  } else if (candidates_stale(b)) {
+    find_candidates(b);
+  }
+  const auto& pairs = list_.pairs();
+  const long na = static_cast<long>(active_.size());
+  force_.resize(active_.size());
+  torque_i_.resize(active_.size());
+  torque_j_.resize(active_.size());
+  touching_.resize(active_.size());
+  // The linear spring without a virtual call per point.
+  const auto* linear = dynamic_cast<const LinearSpring*>(law_.get());
+#pragma omp parallel for schedule(dynamic, 64) if (parallel_)
+  for (long a = 0; a < na; ++a) {
+    const int p = active_[a];
+    const auto [i, j] = pairs[p];
+    thread_local PairScratch s;
+    s.points.clear();
+    if (b.is_sphere(i) || b.is_sphere(j))
+      pair_contacts(b, world_, i, j, s.points);
+    else
+      poly_contacts(b, world_, i, j, candidates_[p].data(), candidates_[p].size(), s.points);
+    const std::size_t n = s.points.size();
+    touching_[a] = n > 0;
+    if (n == 0) {
+      springs_[p].clear();
+      continue;
+    }
     const double inv = b.inverse_mass(i) + b.inverse_mass(j);
     const double m = inv > 0.0 ? 1.0 / inv : 0.0;
-    std::vector<Spring> next;
-    next.reserve(points.size());
-    for (const auto& c : points) {
-      Vec3 xi = find_spring(springs_[p], c.key);
-      const Vec3 v_rel = point_velocity(b, i, c.point) - point_velocity(b, j, c.point);
-      const Vec3 f = law_->force(c, v_rel, m, step.dt, xi);
-      force_[p] += f;
-      torque_i_[p] += (c.point - b.x[i]).cross(f);
-      torque_j_[p] -= (c.point - b.x[j]).cross(f);
-      next.push_back({c.key, xi});
+    if (linear) {
+      const double dashpot = linear->dashpot(m), dt = step.dt;
+      pair_loads(
+          b, i, j, s.points, springs_[p], s.next,
+          [law = *linear, dashpot, dt](const ContactPoint& c, const Vec3& v_rel, Vec3& xi) {
+            return law.point_force(c, v_rel, dashpot, dt, xi);
+          },
+          force_[a], torque_i_[a], torque_j_[a]);
+    } else {
+      pair_loads(
+          b, i, j, s.points, springs_[p], s.next,
+          [&](const ContactPoint& c, const Vec3& v_rel, Vec3& xi) {
+            return law_->force(c, v_rel, m, step.dt, xi);
+          },
+          force_[a], torque_i_[a], torque_j_[a]);
     }
-    std::sort(next.begin(), next.end(),
-              [](const Spring& a, const Spring& c) { return a.key < c.key; });
-    springs_[p] = std::move(next);
+    springs_[p].swap(s.next);  // in emission order; the old storage serves the next pair
   }
-  for (long p = 0; p < np; ++p) {
-    const auto [i, j] = pairs[p];
-    loads.force[i] += force_[p];
-    loads.force[j] -= force_[p];
-    loads.torque[i] += torque_i_[p];
-    loads.torque[j] += torque_j_[p];
+  for (long a = 0; a < na; ++a) {
+    if (!touching_[a]) continue;  // adds nothing
+    const auto [i, j] = pairs[active_[a]];
+    loads.force[i] += force_[a];
+    loads.force[j] -= force_[a];
+    loads.torque[i] += torque_i_[a];
+    loads.torque[j] += torque_j_[a];
   }
 }
 

@@ -1,7 +1,11 @@
 #pragma once
 // Particle-particle contact (seed eq. 11) between the closest features of every pair in the
-// Verlet list. Pair forces are computed in parallel into per-pair slots and summed in pair
-// order, so results do not depend on the number of threads.
+// Verlet list. Two lists are kept between substeps: the Verlet list of particle pairs (bounding
+// spheres within a skin) and, for each pair of spheropolyhedra, its candidate feature pairs
+// (those within a smaller margin, contact/features.hpp), remade when some core has moved by half
+// that margin; a substep then runs only the exact closest-feature tests of the candidates. Pair
+// forces are computed in parallel into per-pair slots and summed in pair order, so results do
+// not depend on the number of threads.
 #include "contact/contact_law.hpp"
 #include "contact/neighbor_list.hpp"
 #include "effects/effect.hpp"
@@ -17,15 +21,33 @@ class ParticleContactEffect final : public Effect {
   double damping_ratio() const override { return law_->damping_ratio(); }
   const NeighborList& neighbors() const { return list_; }
   std::size_t active_points() const;
+  // How often the candidate feature pairs were found (for tests and diagnostics).
+  long candidate_builds() const { return candidate_builds_; }
+  double feature_margin() const { return margin_; }
 
  private:
   // Moves the springs of pairs that survive a rebuild of the list.
   void rebuild(const Bodies& b);
+  // True when some core may have moved by more than half the margin since find_candidates.
+  bool candidates_stale(const Bodies& b) const;
+  void find_candidates(const Bodies& b);
   std::unique_ptr<ContactLaw> law_;
   NeighborList list_;
   WorldShapes world_;
-  std::vector<std::vector<Spring>> springs_;       // per pair, sorted by key
-  std::vector<Vec3> force_, torque_i_, torque_j_;  // per pair: on i (j gets -force)
+  std::vector<std::vector<Spring>> springs_;  // per pair, in emission order
+  // Candidate feature pairs per pair (spheropolyhedra), and the pairs that may touch (those
+  // with candidates or a sphere), ascending; the bodies' state when the candidates were found.
+  std::vector<std::vector<std::uint32_t>> candidates_;
+  std::vector<int> active_;
+  std::vector<Vec3> x_ref_;
+  std::vector<Quat> q_ref_;
+  double margin_ = -1.0;  // m; set from the bodies at the first substep
+  double reach_ = 0.0;    // m; added to a bounding radius for displacement_bound
+  long candidate_builds_ = 0;
+  bool parallel_ = false;  // whether the pair loop holds enough work for threads
+  // Per active pair: force on i (j gets -force), torques, whether it has contact points.
+  std::vector<Vec3> force_, torque_i_, torque_j_;
+  std::vector<char> touching_;
 };
 
 // Reader for effects/registry.cpp: [solid.contact] with the law (law, default linear_spring,

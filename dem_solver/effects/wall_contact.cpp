@@ -1,9 +1,9 @@
 #include "effects/wall_contact.hpp"
-#include "parallel.hpp"
 
 #include <algorithm>
 
 #include "contact/law_registry.hpp"
+#include "parallel.hpp"
 #include "run/faces.hpp"
 
 namespace porefrac::dem {
@@ -22,18 +22,19 @@ WallContactEffect::WallContactEffect(std::vector<Wall> walls, const ContactLaw& 
     : walls_(std::move(walls)), law_(law.clone()) {}
 
 void WallContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
-  world_.update(b);
+  world_.update(b, false);  // vertices only
   springs_.resize(b.size());
   const long n = static_cast<long>(b.size());
-#pragma omp parallel for schedule(dynamic, 64) if (n_items_parallel(n))
+#pragma omp parallel for schedule(dynamic, 64) if (worth_parallel(n, kWallBodyNs))
   for (long i = 0; i < n; ++i) {
     if (b.fixed[i] == kFixAll) continue;
     thread_local std::vector<ContactPoint> points;
+    thread_local std::vector<Spring> next;
     points.clear();
     for (std::size_t k = 0; k < walls_.size(); ++k)
       wall_contacts(b, world_, i, walls_[k], static_cast<int>(k), points);
-    std::vector<Spring> next;
-    next.reserve(points.size());
+    if (points.empty() && springs_[i].empty()) continue;
+    next.clear();
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     const double m = b.mass[i];
     for (const auto& c : points) {
@@ -45,7 +46,7 @@ void WallContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) 
     }
     std::sort(next.begin(), next.end(),
               [](const Spring& a, const Spring& c) { return a.key < c.key; });
-    springs_[i] = std::move(next);
+    springs_[i].swap(next);  // the old storage serves the next body
     loads.force[i] += f;
     loads.torque[i] += t;
   }

@@ -4,6 +4,7 @@ add_executable(dem_tests
   integrator_test.cpp
   collision_test.cpp
   polyhedron_contact_test.cpp
+  contact_reference_test.cpp
   bonds_test.cpp
   weibull_test.cpp
   bad_input_test.cpp
