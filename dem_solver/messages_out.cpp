@@ -54,6 +54,15 @@ porefrac::bonds_t make_bonds(std::int64_t run_id, const Bodies& b, const Bonds& 
     m.particle_b.push_back(b.id[bonds.b[k]]);
     m.centre.push_back(row(bonds.centre0[k]));
     m.normal.push_back(row(bonds.normal0[k]));
+    m.intact.push_back(bonds.intact[k] ? 1 : 0);
+  }
+  m.n_pieces = static_cast<std::int32_t>(bonds.pieces.size());
+  for (const ChannelPiece& p : bonds.pieces) {
+    m.piece_bond.push_back(p.bond);
+    std::vector<double> xy;
+    for (const Vec2& c : p.xy) xy.insert(xy.end(), {c.x(), c.y()});
+    m.piece_xy.push_back(xy);
+    m.piece_z.push_back({p.z_low, p.z_high});
   }
   return m;
 }

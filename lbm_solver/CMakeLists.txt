@@ -11,6 +11,7 @@ add_library(porefrac_lbm_lib
   probes.cpp
   fluid_run.cpp
   scene/fluid_spec.cpp
+  scene/pressure_bounds.cpp
   scene/fluid_boundaries.cpp
   scene/fluid_scene.cpp)
 # The vector kernels are compiled for AVX-512 / AVX2, which bring FMA: keep a * b + c rounded

@@ -50,8 +50,17 @@ Boundaries::Boundaries(const Grid<T>& g, const BoundarySetup& setup) {
 }
 
 template <class T>
-void Boundaries::apply(Grid<T>& g) const {
+void Boundaries::apply(Grid<T>& g, double ramp) const {
   registry::for_each<Conditions>([&]<class C, std::size_t I>() {
+    if constexpr (requires { C::ramped(0.0, 0.0); }) {
+      if (ramp < 1.0) {
+        for (GhostLink l : links_[I]) {
+          l.value = C::ramped(l.value, ramp);
+          C::apply(g, l);
+        }
+        return;
+      }
+    }
     for (const GhostLink& l : links_[I]) C::apply(g, l);
   });
 }
@@ -64,7 +73,7 @@ std::size_t Boundaries::links() const {
 
 template Boundaries::Boundaries(const Grid<float>&, const BoundarySetup&);
 template Boundaries::Boundaries(const Grid<double>&, const BoundarySetup&);
-template void Boundaries::apply(Grid<float>&) const;
-template void Boundaries::apply(Grid<double>&) const;
+template void Boundaries::apply(Grid<float>&, double) const;
+template void Boundaries::apply(Grid<double>&, double) const;
 
 }  // namespace porefrac::lbm

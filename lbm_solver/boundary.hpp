@@ -31,8 +31,9 @@ class Boundaries {
  public:
   template <class T>
   Boundaries(const Grid<T>& g, const BoundarySetup& setup);
+  // ramp in [0, 1] scales the gauge pressure of the conditions that can ramp (kRamps).
   template <class T>
-  void apply(Grid<T>& g) const;
+  void apply(Grid<T>& g, double ramp = 1.0) const;
   std::size_t links() const;
 
  private:

@@ -1,10 +1,10 @@
 #pragma once
-// Fracture-dependent conductivity (seed section 3.1.1): the gap between two bonded faces is a
+// Fracture-dependent conductivity (seed section 3.1.1): the gap between two bonded grains is a
 // flow channel partly filled with virtual solid (solid fraction gamma) while the bond holds,
-// and fully open once it breaks. The channel of a bond is taken as the cells whose centres lie
-// within half the gap (at least half a cell) of the bond's mid-plane and within a disc of the
-// bond's area around its centre (bonds_t gives centre, normal, area and gap, not the face
-// outline).
+// and fully open once it breaks. A bond's channel is the union of its pieces (bonds_t: convex
+// quads in x-y extruded over a z range, from the solid's true geometry); each cell gets
+// gamma times the exact fraction of its volume inside the pieces, so channels narrower than a
+// few cells still conduct and pieces that meet at a junction neither overlap nor leave a gap.
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +19,11 @@ struct Channel {
   std::vector<Link> links;  // particle -1: static
 };
 
+// Fraction of the unit square [i, i+1] x [j, j+1] inside the convex counter-clockwise quad
+// (lattice coordinates); exact.
+double square_fraction(const double quad[8], int i, int j);
+
+// The channels of the bonds that are intact (bonds never intact get none: they are open).
 template <class T>
 std::vector<Channel> flow_channels(const Grid<T>& g, const porefrac::bonds_t& bonds,
                                    const scene::LatticeUnits& u, double gamma);

@@ -2,12 +2,15 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
 #include "lbm_model.hpp"
 #include "particle_map.hpp"
 #include "probes.hpp"
+#include "psm_permeability.hpp"
+#include "scene/pressure_bounds.hpp"
 #include "transport/process_endpoint.hpp"
 #include "transport/solver_session.hpp"
 
@@ -50,6 +53,23 @@ void print_setup(const FluidScene& scene, const ModelSetup& s, double particle_s
             << scene.expected_lattice_speed(particle_speed) / scene::kLatticeSoundSpeed
             << " (limit " << f.max_mach << "), threads = " << threads << "\n";
   std::cout << "fluid: " << describe(s.update.collision, s.update.tau) << "\n";
+  const PressureBounds p = pressure_bounds(f, scene.run);
+  if (p.delta_p > 0.0)
+    std::cout << "fluid: pressure conditions span " << p.delta_p
+              << " Pa: lattice density variation " << p.density_variation << " (limit "
+              << f.max_density_variation << "), inviscid speed bound " << p.speed << " m/s (Mach "
+              << p.mach << ")"
+              << (f.pressure_ramp > 0.0 ? ", ramped over " + std::to_string(f.pressure_ramp) + " s"
+                                        : std::string())
+              << "\n";
+}
+
+void print_channels(const FluidSpec& f) {
+  std::cout << "fluid: flow channels of the bonds at solid fraction " << f.channel_gamma
+            << " (channel permeability " << psm_permeability(f.channel_gamma, f.tau, f.dx) << " m^2"
+            << (f.channel_permeability > 0.0 ? ", from fluid.lattice.channel_permeability" : "")
+            << "); broken bonds "
+            << (f.open_broken_channels ? "open their channels" : "keep their channels") << "\n";
 }
 
 bool due(std::int64_t n, std::int64_t every) {
@@ -105,8 +125,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     model->set_channels(
         session.await<porefrac::bonds_t>(transport::channel::kBonds, transport::channel::kOnce),
         fluid.channel_gamma);
-    std::cout << "fluid: flow channels of the bonds at solid fraction " << fluid.channel_gamma
-              << "\n";
+    print_channels(fluid);
   }
   std::cout << "fluid: " << model->boundary_links() << " boundary links\n";
   FieldWriter writer(options.out, output_window(fluid), fluid.dx);
@@ -115,6 +134,8 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   const std::size_t n_particles = particles.ids().size();
   for (std::int64_t n = 0;; ++n) {
     const porefrac::step_t cmd = session.next_step(n);
+    if (fluid.pressure_ramp > 0.0)
+      model->set_pressure_ramp(std::min(1.0, cmd.time / fluid.pressure_ramp));
     model->apply_boundaries();
     if (cmd.command == porefrac::step_t::FINISH) {
       writer.write(n, cmd.time, model->fields(output_window(fluid)));
@@ -130,7 +151,8 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
       } catch (const std::runtime_error& e) {
         throw process::RunAborted(e.what());
       }
-      if (channels && kin.n_broken > 0) model->open_channels(kin.broken);
+      if (channels && fluid.open_broken_channels && kin.n_broken > 0)
+        model->open_channels(kin.broken);
       model->set_particles(particles.motion());
     }
     if (n == 0 || due(n, fluid.output_every))

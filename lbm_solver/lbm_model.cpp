@@ -32,7 +32,8 @@ class Model final : public FluidModel {
     if (channels_.size() != before) merge_static();
     return before - channels_.size();
   }
-  void apply_boundaries() override { boundaries_.apply(grid_); }
+  void apply_boundaries() override { boundaries_.apply(grid_, ramp_); }
+  void set_pressure_ramp(double fraction) override { ramp_ = fraction; }
   StepResult advance(std::size_t n, std::vector<LinkLoad>& per_particle) override {
     const StepResult r = collide_stream(grid_, s_.update, cov_, particles_, link_loads_);
     sum_loads(cov_, link_loads_, n, per_particle);
@@ -88,6 +89,7 @@ class Model final : public FluidModel {
   std::vector<ParticleMotion> particles_;
   Coverage cov_;
   std::vector<LinkLoad> link_loads_;
+  double ramp_ = 1.0;
 };
 
 SignedDistance static_distance(const StaticSolidSpec& s, double dx) {

@@ -24,6 +24,8 @@ class FluidModel {
   virtual std::size_t open_channels(const std::vector<std::int32_t>& bonds) = 0;
   // Fills the ghost cells; fields, probes and the update read the state after this.
   virtual void apply_boundaries() = 0;
+  // Fraction in [0, 1] of the pressure conditions' gauge pressure applied from now on.
+  virtual void set_pressure_ramp(double fraction) = 0;
   // One update; per_particle gets the hydrodynamic load on each particle (lattice units).
   virtual StepResult advance(std::size_t n_particles, std::vector<LinkLoad>& per_particle) = 0;
   virtual FluidFields fields(const FieldWindow& w) const = 0;

@@ -2,6 +2,7 @@
 // Cohesive bonds between antiparallel faces of neighbouring spheropolyhedra (seed eq. 9-10),
 // stored as arrays. Each bond end is a material point fixed in its particle: the centre of
 // the shared face area projected on that particle's face; L0 is the initial gap.
+#include <array>
 #include <vector>
 
 #include "body.hpp"
@@ -16,6 +17,14 @@ struct BreakEvent {
   bool shear;  // eps_t > eps_n
 };
 
+// Part of a bond's flow channel: a convex quad in the x-y plane (counter-clockwise, world, m)
+// extruded over [z_low, z_high].
+struct ChannelPiece {
+  int bond;  // index into Bonds
+  std::array<Vec2, 4> xy;
+  double z_low, z_high;
+};
+
 struct Bonds {
   std::vector<int> id, a, b, face_a, face_b;
   std::vector<double> area, gap, threshold;
@@ -23,7 +32,8 @@ struct Bonds {
   std::vector<Vec3> normal_a, normal_b;  // outward face normals, body frames
   std::vector<Vec3> centre0, normal0;    // world, t = 0 (published)
   std::vector<char> intact;
-  std::vector<BreakEvent> events;  // breaks not yet published
+  std::vector<BreakEvent> events;    // breaks not yet published
+  std::vector<ChannelPiece> pieces;  // flow-channel geometry, where the scene provides it
   std::size_t size() const { return id.size(); }
 };
 

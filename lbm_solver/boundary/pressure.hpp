@@ -21,6 +21,8 @@ struct Pressure {
     return {density_at_pressure(u.pressure(t.number(kKeys[0])))};
   }
   static void cross(int axis, LinkGeometry& l) { cross_face(axis, l); }
+  // A pressure ramp scales the gauge pressure: the density's excess over 1.
+  static double ramped(double density, double ramp) { return 1.0 + ramp * (density - 1.0); }
   // Reads the ghost's neighbour across the face, not the link's target.
   template <class T>
   GhostLink link(const Grid<T>& g, const LinkGeometry& l) const {

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "psm_permeability.hpp"
 #include "run/units.hpp"
 #include "scene/fluid_boundaries.hpp"
+#include "scene/pressure_bounds.hpp"
 
 namespace porefrac::lbm {
 namespace {
@@ -116,8 +118,33 @@ void read_lattice(const TableReader& t, const scene::RunSpec& run, const scene::
   f.average_force = t.boolean("average_force", f.average_force);
   f.channel_gamma = t.number("channel_gamma", 0.0);
   if (f.channel_gamma < 0.0 || f.channel_gamma > 1.0) t.fail("channel_gamma", "must be in [0, 1]");
+  f.open_broken_channels = t.boolean("open_broken_channels", f.open_broken_channels);
+  f.max_density_variation = t.number("max_density_variation", f.max_density_variation);
+  if (!(f.max_density_variation > 0.0 && f.max_density_variation <= 0.2))
+    t.fail("max_density_variation", "must be in (0, 0.2]");
   read_cells(t, run, domain, f);
+  if (t.has("channel_permeability")) {
+    if (t.has("channel_gamma"))
+      t.fail("channel_permeability", "give channel_gamma or channel_permeability, not both");
+    f.channel_permeability = t.positive("channel_permeability");
+    f.channel_gamma = channel_gamma_for(f.channel_permeability, f.tau, f.dx);
+    if (!(f.channel_gamma > 0.0 && f.channel_gamma < 1.0))
+      t.fail("channel_permeability",
+             "is below what a partly solid cell can give at this dx and tau (nu dx^2 / 2 = " +
+                 std::to_string((f.tau - 0.5) / 3.0 * f.dx * f.dx / 2.0) + " m^2)");
+  }
   t.reject_unknown();
+}
+
+void check_pressures(const TableReader& t, const scene::RunSpec& run, const FluidSpec& f) {
+  const PressureBounds b = pressure_bounds(f, run);
+  if (b.density_variation > f.max_density_variation)
+    t.fail("lattice.max_density_variation",
+           "the pressure conditions differ by " + std::to_string(b.delta_p) +
+               " Pa, a lattice density variation of " + std::to_string(b.density_variation) +
+               " above the bound " + std::to_string(f.max_density_variation) +
+               "; lower the pressures, or lower run.dt (the lattice compressibility scales "
+               "with (dx/dt)^2)");
 }
 
 }  // namespace
@@ -134,6 +161,9 @@ FluidSpec read_fluid(const TableReader& t, const scene::RunSpec& run,
   read_boundaries(t, scene::LatticeUnits{f.dx, run.dt, f.density}, domain, f);
   read_probes(t, run, domain, f);
   read_static_solids(t, f);
+  f.pressure_ramp = t.number("pressure_ramp", 0.0);
+  if (f.pressure_ramp < 0.0) t.fail("pressure_ramp", "must be >= 0 (s)");
+  check_pressures(t, run, f);
   t.reject_unknown();
   return f;
 }

@@ -47,10 +47,14 @@ struct FluidSpec {
   std::string particle_shape = "dilated";  // dilated or core (spheropolyhedra only)
   double velocity_scale = 0.0;  // expected largest speed, m/s (0: the solid's, from SHAPES)
   double max_mach = 0.3;
-  bool average_force = true;   // publish the mean load of the last two steps
-  double channel_gamma = 0.0;  // solid fraction of intact bonds' flow channels (0: none)
+  bool average_force = true;            // publish the mean load of the last two steps
+  double channel_gamma = 0.0;           // solid fraction of intact bonds' flow channels (0: none)
+  double channel_permeability = 0.0;    // m^2; when given, channel_gamma is derived from it
+  bool open_broken_channels = true;     // fracture-dependent conductivity (seed fig. 7a)
+  double max_density_variation = 0.05;  // bound on dRho/rho from the pressure conditions
   // The rest: [fluid] itself.
   Vec3 body_force{};                // acceleration of the fluid, m/s^2 (pressure gradient / rho)
+  double pressure_ramp = 0.0;       // s: pressure conditions rise linearly from 0 gauge
   std::int64_t output_every = 0;    // fluid field interval, steps (0: first and last)
   Vec3 output_min{}, output_max{};  // crop box, m (default: whole box)
   int output_stride = 1;

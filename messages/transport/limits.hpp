@@ -17,6 +17,8 @@ struct WireLimits {
   std::int32_t max_face_data = 1 << 24;
   // Bonds in one message: bonds_t `n`, kinematics_t `n_broken`, failure_t `n` (events).
   std::int32_t max_bonds = 1 << 22;
+  // Flow-channel pieces: bonds_t `n_pieces`.
+  std::int32_t max_channel_pieces = 1 << 23;
   // Effects a solver announces: hello_t `n_effects`.
   std::int32_t max_effects = 64;
   // Any string, its trailing NUL included (LCM's encoded length).

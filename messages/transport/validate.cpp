@@ -184,11 +184,14 @@ std::string check_encoding<porefrac::bonds_t>(const void* data, std::size_t size
                                               const WireLimits& limits) {
   Wire w = wire<porefrac::bonds_t>(data, size, limits);
   w.skip(kI64, "run_id");
-  const std::size_t n = w.count("n", limits.max_bonds, 5 * kI32 + kF64 + 2 * kVec3 + kF64);
+  const std::size_t n = w.count("n", limits.max_bonds, 5 * kI32 + kF64 + 2 * kVec3 + kF64 + kI8);
   w.skip(n * 5 * kI32, "id, particle_a, particle_b, face_a, face_b");
   w.skip(n * kF64, "area");
   w.skip(n * 2 * kVec3, "centre, normal");
   w.skip(n * kF64, "gap");
+  w.skip(n * kI8, "intact");
+  const std::size_t np = w.count("n_pieces", limits.max_channel_pieces, kI32 + 10 * kF64);
+  w.skip(np * (kI32 + 10 * kF64), "piece_bond, piece_xy, piece_z");
   return w.end();
 }
 
@@ -302,11 +305,21 @@ std::string validate(const porefrac::bonds_t& m) {
         check_count(m.n, m.particle_b.size(), "particle_b"),
         check_count(m.n, m.face_a.size(), "face_a"), check_count(m.n, m.face_b.size(), "face_b"),
         check_count(m.n, m.area.size(), "area"), check_count(m.n, m.centre.size(), "centre"),
-        check_count(m.n, m.normal.size(), "normal"), check_count(m.n, m.gap.size(), "gap")})
+        check_count(m.n, m.normal.size(), "normal"), check_count(m.n, m.gap.size(), "gap"),
+        check_count(m.n, m.intact.size(), "intact"),
+        check_count(m.n_pieces, m.piece_bond.size(), "piece_bond"),
+        check_count(m.n_pieces, m.piece_xy.size(), "piece_xy"),
+        check_count(m.n_pieces, m.piece_z.size(), "piece_z")})
     if (!r.empty()) return r;
   if (!all_finite(m.area) || !all_finite(m.gap) || !all_finite<3>(m.centre) ||
-      !all_finite<3>(m.normal))
+      !all_finite<3>(m.normal) || !all_finite<8>(m.piece_xy) || !all_finite<2>(m.piece_z))
     return "non-finite bond geometry";
+  for (std::int8_t i : m.intact)
+    if (i != 0 && i != 1) return "intact is neither 0 nor 1";
+  for (int k = 0; k < m.n_pieces; ++k) {
+    if (m.piece_bond[k] < 0 || m.piece_bond[k] >= m.n) return "piece_bond out of range";
+    if (!(m.piece_z[k][0] <= m.piece_z[k][1])) return "piece_z is not z_low <= z_high";
+  }
   return "";
 }
 

@@ -94,7 +94,9 @@ inline Fields fields(const bonds_t& m) {
   Fields f;
   f.fixed(8);
   f.length();
-  f.fixed(m.n * 84);
+  f.fixed(m.n * 85);
+  f.length();
+  f.fixed(m.n_pieces * 84);
   return f;
 }
 inline Fields fields(const kinematics_t& m) {
@@ -197,6 +199,11 @@ inline bonds_t sample_bonds(std::int64_t run_id) {
   b.centre = {{0, 0, 0}, {1e-3, 0, 0}};
   b.normal = {{1, 0, 0}, {0, 1, 0}};
   b.gap = {0.0, 1e-6};
+  b.intact = {1, 0};
+  b.n_pieces = 1;
+  b.piece_bond = {1};
+  b.piece_xy = {{0, 0, 1e-3, 0, 1e-3, 1e-3, 0, 1e-3}};
+  b.piece_z = {{0, 1e-3}};
   return b;
 }
 inline kinematics_t sample_kinematics(std::int64_t run_id, std::int64_t step) {
