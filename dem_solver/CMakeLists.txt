@@ -21,10 +21,23 @@ add_library(porefrac_dem_lib
   effects/wall_contact.cpp
   effects/particle_contact.cpp
   effects/cohesion.cpp
-  effects/registry.cpp)
+  effects/registry.cpp
+  sample/sample_geometry.cpp
+  sample/boundary.cpp
+  sample/grains.cpp
+  sample/sample_file.cpp
+  sample/sample_model.cpp)
 target_include_directories(porefrac_dem_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(porefrac_dem_lib PUBLIC porefrac_transport porefrac_run
                       Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# CGAL 5 is header-only (it needs GMP). Only sample/mesher.cpp includes it, compiled on its own
+# so that CGAL's flags (-frounding-math) stay off the rest of the solver.
+find_package(CGAL REQUIRED)
+add_library(porefrac_sample_mesher OBJECT sample/mesher.cpp)
+target_include_directories(porefrac_sample_mesher PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(porefrac_sample_mesher PRIVATE porefrac_run Eigen3::Eigen CGAL::CGAL)
+target_link_libraries(porefrac_dem_lib PRIVATE porefrac_sample_mesher)
 
 add_executable(porefrac_dem main.cpp)
 target_link_libraries(porefrac_dem PRIVATE porefrac_dem_lib)

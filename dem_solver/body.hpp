@@ -21,6 +21,7 @@ enum FixedDof : std::uint8_t {
   kFixZ = 4,
   kFixRotation = 8,
   kFixAll = 15,
+  kFixTilt = 16,  // no rotation about x or y: with kFixZ, in-plane (pseudo-2D) motion
 };
 
 struct Bodies {

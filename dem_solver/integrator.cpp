@@ -49,6 +49,14 @@ void integrate(Bodies& b, const Loads& loads, double dt) {
     b.x[i] += b.v[i] * dt;
     const Vec3& inertia = b.inertia[i];
     const bool isotropic = inertia.x() == inertia.y() && inertia.y() == inertia.z();
+    if ((fix & kFixTilt) && !(fix & kFixRotation)) {  // spins about z only
+      const Eigen::Matrix3d r = b.q[i].toRotationMatrix();
+      double izz = 0.0;
+      for (int k = 0; k < 3; ++k) izz += inertia[k] * r(2, k) * r(2, k);
+      b.omega[i] = Vec3(0.0, 0.0, b.omega[i].z() + loads.torque[i].z() / izz * dt);
+      b.q[i] = (turn(b.omega[i] * dt) * b.q[i]).normalized();
+      continue;
+    }
     if (fix & kFixRotation || isotropic) {
       if (!(fix & kFixRotation)) b.omega[i] += loads.torque[i] / inertia.x() * dt;
       b.q[i] = (turn(b.omega[i] * dt) * b.q[i]).normalized();

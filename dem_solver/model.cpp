@@ -23,8 +23,14 @@ void check_inside(const SolidScene& s, const Model& m) {
     const std::size_t nv = b.shapes[b.shape[i]].vertices.size();
     for (std::size_t k = 0; k < nv; ++k)
       for (int a = 0; a < 3; ++a) {
+        // A planar grain (a sample's) may reach the box with its core: its dilation beyond
+        // the box, in the plane or above and below the slab, meets nothing.
+        const bool planar = (b.fixed[i] & kFixTilt) && (b.fixed[i] & kFixZ);
+        if (planar && a == 2) continue;
+        const double r = planar ? 0.0 : b.radius[i];
         const double p = w.vertices[w.vbegin[i] + k][a];
-        if (p - b.radius[i] < 0.0 || p + b.radius[i] > size[a])
+        const double slack = planar ? 1e-12 * size[a] : 0.0;  // mesh round-off
+        if (p - r < -slack || p + r > size[a] + slack)
           scene_fail(s, m.keys[i], "particle does not lie inside the box [0, domain.size]");
       }
   }
@@ -54,6 +60,24 @@ void check_overlaps(const SolidScene& s, const Model& m) {
   }
 }
 
+// Ties bonds to mesh edges and logs the sample's size and quality.
+void describe_sample(Model& m) {
+  SampleModel& s = *m.sample;
+  attach_sample_bonds(s, m.bonds);
+  int bonded = 0, cracked = 0;
+  for (std::size_t e = 0; e < s.mesh.edges.size(); ++e) {
+    bonded += s.edges.bond[e] >= 0;
+    cracked += s.mesh.edges[e].precracked;
+  }
+  std::ostringstream os;
+  os << "solid: sample of " << s.mesh.triangles.size() << " elements, " << s.mesh.interior_edges()
+     << " interior edges (" << bonded << " bonded, " << cracked << " on the pre-existing crack), "
+     << s.mesh.boundary_edges() << " boundary edges; smallest angle " << s.mesh.min_angle_deg
+     << " deg, edges " << s.mesh.min_edge << " .. " << s.mesh.max_edge << " m; "
+     << m.bonds.pieces.size() << " flow-channel pieces";
+  m.log.push_back(os.str());
+}
+
 }  // namespace
 
 void scene_fail(const SolidScene& s, const std::string& key, const std::string& what) {
@@ -62,13 +86,14 @@ void scene_fail(const SolidScene& s, const std::string& key, const std::string& 
 
 std::unique_ptr<Model> build_model(const SolidScene& s) {
   auto m = std::make_unique<Model>();
-  add_scene_bodies(s, m->bodies, m->keys);
+  m->sample = add_scene_bodies(s, m->bodies, m->keys);
   check_inside(s, *m);
   check_overlaps(s, *m);
   const auto& solid = s.solid;
   m->hydro.force.assign(m->bodies.size(), Vec3::Zero());
   m->hydro.torque.assign(m->bodies.size(), Vec3::Zero());
   for (const auto& build : solid.builders) m->effects.push_back(build(*m));
+  if (m->sample) describe_sample(*m);
   m->substep = s.run.dt / solid.substeps;
   std::vector<double> k(m->bodies.size(), 0.0);
   double zeta = 0.0;

@@ -2,11 +2,13 @@
 // Everything the solid process simulates, built from the scene and checked once: bodies,
 // bonds and thresholds, walls and effects, the substep and its stability estimate.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bonds/bonds.hpp"
 #include "effects/effect.hpp"
+#include "sample/sample_model.hpp"
 #include "scene/solid_scene.hpp"
 
 namespace porefrac::dem {
@@ -17,14 +19,17 @@ struct Model {
   Bonds bonds;
   HydroLoads hydro;
   std::vector<std::unique_ptr<Effect>> effects;
-  double substep = 0.0;          // s
-  double critical = 0.0;         // s, stability estimate of the stiffest contact or bond
-  std::vector<std::string> log;  // lines for the run log (sizes, thresholds, stability)
+  double substep = 0.0;               // s
+  double critical = 0.0;              // s, stability estimate of the stiffest contact or bond
+  std::vector<std::string> log;       // lines for the run log (sizes, thresholds, stability)
+  std::optional<SampleModel> sample;  // the scene's [solid.sample], meshed
 };
 
-// Bodies of the scene's particle tables (spheres, prisms, boxes, prism grids), in that order.
-// Throws scene::SceneError naming the file and key of a bad particle.
-void add_scene_bodies(const SolidScene& scene, Bodies& bodies, std::vector<std::string>& keys);
+// Bodies of the scene's particle tables (spheres, prisms, boxes, prism grids, the sample), in
+// that order; the meshed sample, if any, is returned. Throws scene::SceneError naming the file
+// and key of a bad particle or a sample that cannot be meshed.
+std::optional<SampleModel> add_scene_bodies(const SolidScene& scene, Bodies& bodies,
+                                            std::vector<std::string>& keys);
 
 // Builds and validates the whole model; throws scene::SceneError (exit 2) naming the file and
 // key for degenerate or non-convex particles, overlaps beyond the tolerance, particles outside

@@ -1,4 +1,6 @@
 // Particles from the scene's [solid] tables.
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "model.hpp"
@@ -15,6 +17,7 @@ std::uint8_t fixed_mask(const std::set<std::string>& fixed) {
   if (fixed.count("z")) m |= kFixZ;
   if (fixed.count("rotation")) m |= kFixRotation;
   if (fixed.count("all")) m |= kFixAll;
+  if (fixed.count("planar")) m |= kFixZ | kFixTilt;
   return m;
 }
 
@@ -52,9 +55,44 @@ Polyhedron prism_core(const SolidScene& s, const std::string& key, std::vector<V
   }
 }
 
+// One planar prism per triangle: the grain's core over the sample's full thickness (the slab's
+// z faces are the fluid's walls, so no fluid layer runs above or below a grain).
+SampleModel add_sample(const SolidScene& s, const SampleSpec& sp, Bodies& b,
+                       std::vector<std::string>& keys) {
+  const std::string key = "solid.sample";
+  SampleModel out;
+  out.geometry = sp.geometry;
+  out.radius = sp.radius;
+  try {
+    out.mesh = mesh_sample(sp.geometry);
+  } catch (const SampleError& e) {
+    scene_fail(s, key + "." + e.key, e.what());
+  }
+  try {
+    out.grains = make_grains(out.mesh, sp.radius, sp.geometry.hole);
+  } catch (const std::invalid_argument& e) {
+    scene_fail(s, key + ".radius", e.what());
+  }
+  double xmin = 1e300;
+  for (const auto& v : out.mesh.vertices) xmin = std::min(xmin, v.x());
+  const double z0 = sp.geometry.z0, z1 = z0 + sp.geometry.thickness;
+  for (std::size_t t = 0; t < out.mesh.triangles.size(); ++t) {
+    const auto& tri = out.mesh.triangles[t];
+    bool on_left = false;
+    for (int v : tri) on_left |= out.mesh.vertices[v].x() <= xmin + 1e-12 * (1.0 + std::abs(xmin));
+    out.body.push_back(static_cast<int>(b.size()));
+    const auto& c = out.grains[t].core;
+    add_core(s, b, keys, key + " (element " + std::to_string(t) + ")",
+             make_prism({c[0], c[1], c[2]}, z0, z1), sp,
+             kFixZ | kFixTilt | (sp.fix_left_x && on_left ? kFixX : 0));
+  }
+  return out;
+}
+
 }  // namespace
 
-void add_scene_bodies(const SolidScene& s, Bodies& b, std::vector<std::string>& keys) {
+std::optional<SampleModel> add_scene_bodies(const SolidScene& s, Bodies& b,
+                                            std::vector<std::string>& keys) {
   const auto& solid = s.solid;
   for (std::size_t k = 0; k < solid.spheres.size(); ++k) {
     const auto& sp = solid.spheres[k];
@@ -102,6 +140,8 @@ void add_scene_bodies(const SolidScene& s, Bodies& b, std::vector<std::string>& 
         }
       }
   }
+  if (solid.sample) return add_sample(s, *solid.sample, b, keys);
+  return std::nullopt;
 }
 
 }  // namespace porefrac::dem

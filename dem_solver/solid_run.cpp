@@ -79,6 +79,11 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
   const bool coupled = solid.effects.count(kHydrodynamics) > 0;
   const bool bonded = solid.effects.count(kCohesion) > 0;
   if (coupled) ep.listen<porefrac::hydro_t>(kHydro);
+  if (model.sample) {
+    const SampleModel& sm = *model.sample;
+    write_sample_file(options.out + "/sample.h5", sm.geometry, sm.mesh, sm.grains, sm.radius,
+                      sm.body, sm.edges);
+  }
   ParticleWriter writer(options.out, bodies.size());
   writer.write(0.0, bodies, model.hydro.force);
 

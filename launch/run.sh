@@ -103,7 +103,8 @@ if [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   [ -f "$out/summary.json" ] || [ -f "$out/coupler.log" ] ||
     { echo "error: --out $out is not empty and holds no previous porefrac run" >&2; exit 2; }
   rm -f "$out"/*.h5 "$out"/*.xdmf "$out"/*.log "$out"/*.pid "$out"/summary.json "$out"/*.part \
-    "$out"/*.png "$out"/messages.lcmlog
+    "$out"/*.png "$out"/messages.lcmlog "$out"/fracture.json
+  rm -rf "$out/plots"
 fi
 mkdir -p "$out" || exit 1
 
@@ -189,5 +190,12 @@ if [ -f "$out/particles.h5" ] && [ -x /usr/bin/python3 ] &&
   /usr/bin/python3 -c "import h5py, matplotlib" 2>/dev/null; then
   /usr/bin/python3 "$PF_ROOT/launch/plot_particles.py" "$out" 2>"$out/plot.log" ||
     echo "run.sh: plotting failed (see $out/plot.log)" >&2
+  # A meshed sample: the fracture summary (into summary.json) and the hydrofracturing figures.
+  if [ -f "$out/sample.h5" ]; then
+    /usr/bin/python3 "$PF_ROOT/launch/fracture_summary.py" "$out" --update-summary \
+      >"$out/fracture.json" 2>>"$out/plot.log" &&
+      /usr/bin/python3 "$PF_ROOT/launch/plot_hydrofrac.py" "$out" >>"$out/plot.log" 2>&1 ||
+      echo "run.sh: fracture summary or plots failed (see $out/plot.log)" >&2
+  fi
 fi
 echo "run.sh: done; output in $out"

@@ -6,6 +6,7 @@ add_library(porefrac_lbm_lib
   collide_stream.cpp
   fields.cpp
   lbm_model.cpp
+  cell_area.cpp
   flow_channels.cpp
   particle_map.cpp
   probes.cpp

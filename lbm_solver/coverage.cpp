@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cell_area.hpp"
+
 namespace porefrac::lbm {
 namespace {
 constexpr double kHalfDiagonal = 0.86602540378443865;  // sqrt(3)/2, cell centre to corner
@@ -65,30 +67,117 @@ void add_static_solid(const Grid<T>& g, const SignedDistance& d, double value, i
   });
 }
 
+namespace {
+
+// Rotates v by unit quaternion q (body -> world).
+void to_world(const double q[4], const double v[3], double out[3]) {
+  const double conj[4] = {q[0], -q[1], -q[2], -q[3]};
+  to_body(conj, v, out);
+}
+
+// The cells that meet the particle's world bounding box (its dilation included): no other
+// cell can hold any of it.
+void particle_cells(const ParticleMotion& m, const int n[3], int lo[3], int hi[3]) {
+  double blo[3], bhi[3];
+  for (int a = 0; a < 3; ++a) blo[a] = bhi[a] = m.x[a];
+  if (m.core)
+    for (const Point& v : m.core->vertices()) {
+      double w[3];
+      to_world(m.q, v.data(), w);
+      for (int a = 0; a < 3; ++a) {
+        blo[a] = std::min(blo[a], m.x[a] + w[a]);
+        bhi[a] = std::max(bhi[a], m.x[a] + w[a]);
+      }
+    }
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::max(0, static_cast<int>(std::floor(blo[a] - m.radius)));
+    hi[a] = std::min(n[a] - 1, static_cast<int>(std::floor(bhi[a] + m.radius)));
+  }
+}
+
+// A bare prism (no dilation) standing along z: its cells' fractions are exact, the base
+// polygon's area in each cell's square times the overlap in z. False when the particle is not
+// such a prism (then it is sampled).
+template <class T>
+bool upright_prism_links(const Grid<T>& g, const ParticleMotion& m, std::int32_t index,
+                         std::vector<Link>& out) {
+  constexpr double kUpright = 1e-9;
+  if (!m.core || m.radius != 0.0 || m.core->prism_base() < 0) return false;
+  double axis[3];
+  const Point a = m.core->prism_axis();
+  to_world(m.q, a.data(), axis);
+  if (std::abs(axis[0]) > kUpright || std::abs(axis[1]) > kUpright) return false;
+  const auto& loop = m.core->face(m.core->prism_base());
+  double xy[16], zb = 0.0;
+  for (std::size_t c = 0; c < loop.size(); ++c) {
+    double w[3];
+    to_world(m.q, m.core->vertices()[loop[c]].data(), w);
+    xy[2 * c] = m.x[0] + w[0];
+    xy[2 * c + 1] = m.x[1] + w[1];
+    zb += (m.x[2] + w[2]) / static_cast<double>(loop.size());
+  }
+  const double zt = zb + (axis[2] > 0.0 ? 1.0 : -1.0) * m.core->prism_height();
+  const int cells[3] = {g.nx, g.ny, g.nz};
+  out.clear();
+  for_each_prism_cell(xy, static_cast<int>(loop.size()), std::min(zb, zt), std::max(zb, zt), cells,
+                      [&](int i, int j, int k, double f) {
+                        out.push_back({g.index(i, j, k), index, f});
+                      });
+  return true;
+}
+
+// The links of one particle, in cell order. A cell whose centre is more than half a diagonal
+// outside one of the core's face planes (a lower bound of its distance) holds none of it.
+template <class T>
+void particle_links(const Grid<T>& g, const ParticleMotion& m, std::int32_t index, int depth,
+                    std::vector<Link>& out) {
+  if (upright_prism_links(g, m, index, out)) return;
+  out.clear();
+  const int n[3] = {g.nx, g.ny, g.nz};
+  int lo[3], hi[3];
+  particle_cells(m, n, lo, hi);
+  const SignedDistance d = [&m](const double q[3]) { return particle_distance(m, q); };
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) {
+        const double c[3] = {i + 0.5, j + 0.5, k + 0.5};
+        if (m.core) {
+          const double r[3] = {c[0] - m.x[0], c[1] - m.x[1], c[2] - m.x[2]};
+          double b[3];
+          to_body(m.q, r, b);
+          if (m.core->plane_distance({b[0], b[1], b[2]}) - m.radius >= kHalfDiagonal) continue;
+        }
+        const double gamma = cell_fraction(d, c, depth);
+        if (gamma > 0.0) out.push_back({g.index(i, j, k), index, gamma});
+      }
+}
+
+}  // namespace
+
 template <class T>
 void cover(const Grid<T>& g, const std::vector<Link>& static_links,
            const std::vector<ParticleMotion>& p, int depth, Coverage& cov) {
   if (cov.slot.size() != g.cells) cov.slot.assign(g.cells, -1);
   for (std::size_t c : cov.slot_cells) cov.slot[c] = -1;
-  cov.links = static_links;
-  const int n[3] = {g.nx, g.ny, g.nz};
-  for (std::size_t pi = 0; pi < p.size(); ++pi) {
-    int lo[3], hi[3];
-    const double reach = p[pi].reach();
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max(0, static_cast<int>(std::floor(p[pi].x[a] - reach)));
-      hi[a] = std::min(n[a] - 1, static_cast<int>(std::floor(p[pi].x[a] + reach)));
-    }
-    const ParticleMotion& m = p[pi];
-    scan_box(
-        lo, hi, [&m](const double q[3]) { return particle_distance(m, q); }, depth,
-        [&](int i, int j, int k, double gamma) {
-          cov.links.push_back({g.index(i, j, k), static_cast<std::int32_t>(pi), gamma});
-        });
+  const long np = static_cast<long>(p.size());
+  cov.scratch.resize(p.size());
+#pragma omp parallel for schedule(dynamic, 4) if (np > 8)
+  for (long pi = 0; pi < np; ++pi)
+    particle_links(g, p[pi], static_cast<std::int32_t>(pi), depth, cov.scratch[pi]);
+  // Counting sort by cell: static links first (in their sorted order), then the particles'
+  // in particle order, which is the (cell, particle) order a sort would give.
+  cov.count.assign(g.cells + 1, 0);
+  std::size_t total = static_links.size();
+  for (const Link& l : static_links) ++cov.count[l.cell + 1];
+  for (const auto& links : cov.scratch) {
+    total += links.size();
+    for (const Link& l : links) ++cov.count[l.cell + 1];
   }
-  std::sort(cov.links.begin(), cov.links.end(), [](const Link& a, const Link& b) {
-    return a.cell != b.cell ? a.cell < b.cell : a.particle < b.particle;
-  });
+  for (std::size_t c = 0; c < g.cells; ++c) cov.count[c + 1] += cov.count[c];
+  cov.links.resize(total);
+  for (const Link& l : static_links) cov.links[cov.count[l.cell]++] = l;
+  for (const auto& links : cov.scratch)
+    for (const Link& l : links) cov.links[cov.count[l.cell]++] = l;
   cov.begin.clear();
   cov.slot_cells.clear();
   cov.row_has_solid.assign(static_cast<std::size_t>(g.ny) * g.nz, 0);
@@ -104,6 +193,12 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
     }
   }
   cov.begin.push_back(static_cast<std::uint32_t>(cov.links.size()));
+}
+
+void sort_static_links(std::vector<Link>& links) {
+  std::stable_sort(links.begin(), links.end(), [](const Link& a, const Link& b) {
+    return a.cell != b.cell ? a.cell < b.cell : a.particle < b.particle;
+  });
 }
 
 template void add_static_solid(const Grid<float>&, const SignedDistance&, double, int,

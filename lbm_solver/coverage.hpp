@@ -33,6 +33,8 @@ struct Coverage {
   std::vector<std::int32_t> slot;    // per grid cell: -1 or its slot
   std::vector<std::size_t> slot_cells;
   std::vector<std::uint8_t> row_has_solid;  // per (j, k) row: any slot in it
+  std::vector<std::vector<Link>> scratch;   // per particle, reused between steps
+  std::vector<std::uint32_t> count;         // per cell, for the counting sort
 };
 
 // Signed distance (lattice units, negative inside) to a solid's surface.
@@ -50,7 +52,11 @@ template <class T>
 void add_static_solid(const Grid<T>& g, const SignedDistance& d, double value, int depth,
                       std::vector<Link>& out);
 
-// Rebuilds cov from the static links plus the particles (keeps storage between steps).
+// Sorts static links by (cell, particle), keeping the given order among equal keys.
+void sort_static_links(std::vector<Link>& links);
+
+// Rebuilds cov from the static links (sorted by sort_static_links) plus the particles (keeps
+// storage between steps).
 template <class T>
 void cover(const Grid<T>& g, const std::vector<Link>& static_links,
            const std::vector<ParticleMotion>& p, int depth, Coverage& cov);

@@ -19,10 +19,6 @@ struct Channel {
   std::vector<Link> links;  // particle -1: static
 };
 
-// Fraction of the unit square [i, i+1] x [j, j+1] inside the convex counter-clockwise quad
-// (lattice coordinates); exact.
-double square_fraction(const double quad[8], int i, int j);
-
 // The channels of the bonds that are intact (bonds never intact get none: they are open).
 template <class T>
 std::vector<Channel> flow_channels(const Grid<T>& g, const porefrac::bonds_t& bonds,

@@ -132,6 +132,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   ProbeWriter probes(options.out, fluid.probes, units);
   std::vector<LinkLoad> raw, previous, published;
   const std::size_t n_particles = particles.ids().size();
+  std::size_t opened = 0;  // flow channels opened by broken bonds
   for (std::int64_t n = 0;; ++n) {
     const porefrac::step_t cmd = session.next_step(n);
     if (fluid.pressure_ramp > 0.0)
@@ -140,6 +141,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     if (cmd.command == porefrac::step_t::FINISH) {
       writer.write(n, cmd.time, model->fields(output_window(fluid)));
       probes.write(cmd.time, *model);
+      if (channels) std::cout << "fluid: " << opened << " flow channels opened\n";
       session.finish(
           n, transport::checksum_bytes(published.data(), published.size() * sizeof(LinkLoad)));
       return 0;
@@ -152,7 +154,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
         throw process::RunAborted(e.what());
       }
       if (channels && fluid.open_broken_channels && kin.n_broken > 0)
-        model->open_channels(kin.broken);
+        opened += model->open_channels(kin.broken);
       model->set_particles(particles.motion());
     }
     if (n == 0 || due(n, fluid.output_every))

@@ -77,6 +77,7 @@ class Model final : public FluidModel {
     fixed_links_ = static_links_;
     for (const Channel& c : channels_)
       fixed_links_.insert(fixed_links_.end(), c.links.begin(), c.links.end());
+    sort_static_links(fixed_links_);
     cover(grid_, fixed_links_, particles_, s_.sampling_depth, cov_);
   }
 

@@ -43,6 +43,35 @@ ConvexPolyhedron::ConvexPolyhedron(std::vector<Point> vertices, std::vector<std:
     offset_.push_back(dot(n, v_[f[0]]));
   }
   for (const Point& p : v_) bound_ = std::max(bound_, std::sqrt(dot(p, p)));
+  constexpr double kParallel = 1e-12;
+  for (std::size_t f = 0; f < faces_.size() && prism_base_ < 0; ++f) {
+    if (faces_[f].size() > 8) continue;
+    int opposite = -1;
+    bool sides = true;
+    for (std::size_t g = 0; g < faces_.size(); ++g) {
+      if (g == f) continue;
+      const double c = dot(normal_[f], normal_[g]);
+      if (c < -1.0 + kParallel && opposite < 0)
+        opposite = static_cast<int>(g);
+      else if (std::abs(c) > kParallel)
+        sides = false;
+    }
+    if (opposite >= 0 && sides) {
+      prism_base_ = static_cast<int>(f);
+      prism_height_ = offset_[opposite] + offset_[f];
+    }
+  }
+}
+
+Point ConvexPolyhedron::prism_axis() const {
+  const Point& n = normal_[prism_base_];
+  return {-n[0], -n[1], -n[2]};
+}
+
+double ConvexPolyhedron::plane_distance(const Point& p) const {
+  double d = -1e300;
+  for (std::size_t f = 0; f < faces_.size(); ++f) d = std::max(d, dot(normal_[f], p) - offset_[f]);
+  return d;
 }
 
 double ConvexPolyhedron::signed_distance(const Point& p) const {

@@ -32,6 +32,7 @@ add_test(NAME hostile_run
 set_tests_properties(hostile_run PROPERTIES LABELS integration TIMEOUT 120)
 
 add_executable(integration_tests integration/run_helpers.cpp integration/run_test.cpp
+               integration/hydrofrac_test.cpp
                integration/swap_test.cpp)
 target_link_libraries(integration_tests PRIVATE porefrac_lbm_lib porefrac_dem_lib GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE PF_ROOT="${PROJECT_SOURCE_DIR}"
@@ -42,3 +43,8 @@ add_subdirectory(dem)
 add_subdirectory(lbm)
 add_subdirectory(coupled)
 add_subdirectory(coupler)
+
+# The analysis tools in launch/ (fracture summary, hydrofracturing plots) on synthetic runs.
+add_test(NAME fracture_summary
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch/test_fracture_summary.py)
+set_tests_properties(fracture_summary PROPERTIES LABELS unit TIMEOUT 60)

@@ -60,7 +60,7 @@ Path prepare(const std::string& file) {
                             ": key 'solid.motion': missing (porefrac_prescribed "
                             "moves particles on a prescribed path)");
   std::vector<std::string> keys;
-  dem::add_scene_bodies(s, p.start, keys);
+  (void)dem::add_scene_bodies(s, p.start, keys);
   p.motion = s.solid.motion;
   return p;
 }

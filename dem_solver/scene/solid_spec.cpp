@@ -11,7 +11,7 @@ namespace {
 
 using scene::TableReader;
 
-const std::set<std::string> kFixable{"x", "y", "z", "rotation", "all"};
+const std::set<std::string> kFixable{"x", "y", "z", "rotation", "planar", "all"};
 constexpr std::int64_t kMaxGridCells = 100000;
 // Most particles a scene may hold (every count sizes arrays before anything runs).
 constexpr double kMaxParticles = 1e6;
@@ -132,8 +132,19 @@ SolidSpec read_solid(const TableReader& t, const scene::RunScene& run) {
         g.ny = static_cast<int>(ny);
         g.fix_left_x = e.boolean("fix_left_x", false);
       });
-  if (s.spheres.empty() && s.prisms.empty() && s.boxes.empty() && s.prism_grids.empty())
-    t.fail("spheres", "at least one particle is needed (spheres, prisms, boxes or prism_grid)");
+  if (t.has("sample")) {
+    const TableReader e = t.table("sample");
+    SampleSpec sp;
+    read_common(e, sp);
+    sp.geometry = read_sample_geometry(e, domain);
+    sp.fix_left_x = e.boolean("fix_left_x", false);
+    e.reject_unknown();
+    s.sample = sp;
+  }
+  if (s.spheres.empty() && s.prisms.empty() && s.boxes.empty() && s.prism_grids.empty() &&
+      !s.sample)
+    t.fail("spheres",
+           "at least one particle is needed (spheres, prisms, boxes, prism_grid or sample)");
   double particles = static_cast<double>(s.spheres.size() + s.prisms.size() + s.boxes.size());
   for (const auto& g : s.prism_grids) particles += 2.0 * g.nx * g.ny;
   if (particles > kMaxParticles)

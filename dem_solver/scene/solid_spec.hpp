@@ -2,6 +2,7 @@
 // The [solid] table: particles, substeps and the effects (each effect reads its own keys,
 // see effects/registry.hpp).
 // Geometry that needs the DEM (convexity, overlaps, stability) is checked by the solid process.
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "effects/effect.hpp"
 #include "run/run_scene.hpp"
 #include "run/toml_reader.hpp"
+#include "sample/sample_geometry.hpp"
 
 namespace porefrac::dem {
 
@@ -45,6 +47,13 @@ struct PrismGridSpec : ParticleCommon {
   bool fix_left_x = false;  // the seed's symmetric boundary: x fixed at the left edge
 };
 
+// A meshed rock sample (seed section 3.1): one bonded triangular prism per element, spanning
+// the sample's full thickness, moving in the plane (z fixed, no tilt).
+struct SampleSpec : ParticleCommon {
+  SampleGeometry geometry;
+  bool fix_left_x = false;  // the seed's symmetric boundary: x fixed where grains touch x = min
+};
+
 // Prescribed motion, for the prescribed-motion solid solver (porefrac_prescribed).
 struct MotionSpec {
   std::string kind;         // empty (the DEM computes the motion), fixed, velocity, oscillation
@@ -62,6 +71,7 @@ struct SolidSpec {
   std::vector<PrismSpec> prisms;
   std::vector<BoxSpec> boxes;
   std::vector<PrismGridSpec> prism_grids;
+  std::optional<SampleSpec> sample;
   MotionSpec motion;
 };
 

@@ -13,3 +13,8 @@ add_executable(dem_tests
 target_link_libraries(dem_tests PRIVATE porefrac_dem_lib GTest::gtest_main)
 target_compile_definitions(dem_tests PRIVATE PF_SCENES="${PROJECT_SOURCE_DIR}/launch/scenes")
 gtest_discover_tests(dem_tests PROPERTIES LABELS unit)
+
+# The sample generator (dem_solver/sample/); ctest -R sample runs these.
+add_executable(dem_sample_tests sample_test.cpp)
+target_link_libraries(dem_sample_tests PRIVATE porefrac_dem_lib GTest::gtest_main)
+gtest_discover_tests(dem_sample_tests TEST_PREFIX "sample." PROPERTIES LABELS unit)

@@ -87,3 +87,31 @@ TEST(DemIntegrator, SymmetricTopPrecessesAtAnalyticRate) {
   std::printf("top: precession rate / analytic - 1 = %.3g\n", rate / expected - 1.0);
   EXPECT_NEAR(rate / expected, 1.0, 1e-4) << "rate " << rate << " expected " << expected;
 }
+
+// The seed's pseudo-2D grains: a planar body keeps z and spins about z only, at the rate the
+// z torque and the moment about z give, whatever the torque's x and y parts.
+TEST(DemIntegrator, PlanarBodySpinsAboutZOnly) {
+  Bodies b = tumbling_box(Vec3(0.1, 0.2, 0.4), Vec3(0.5, -0.3, 1.0));
+  b.fixed[0] = kFixZ | kFixTilt;
+  b.v[0] = Vec3(0.0, 0.0, 0.0);
+  const Vec3 x0 = b.x[0];
+  const Eigen::Matrix3d r0 = b.q[0].toRotationMatrix();
+  double izz = 0.0;
+  for (int k = 0; k < 3; ++k) izz += b.inertia[0][k] * r0(2, k) * r0(2, k);
+  Loads loads;
+  const double dt = 1e-3, tz = 0.02;
+  for (int n = 0; n < 1000; ++n) {
+    loads.reset(1);
+    loads.force[0] = Vec3(1.0, 2.0, 3.0);
+    loads.torque[0] = Vec3(0.7, -0.4, tz);
+    integrate(b, loads, dt);
+  }
+  EXPECT_EQ(b.omega[0].x(), 0.0);
+  EXPECT_EQ(b.omega[0].y(), 0.0);
+  EXPECT_NEAR(b.omega[0].z(), 1.0 + tz / izz * 1000 * dt, 1e-9 * std::abs(b.omega[0].z()));
+  EXPECT_EQ(b.x[0].z(), x0.z());
+  // The body's z axis stays the world's: rotation about z only.
+  const Eigen::Matrix3d r = b.q[0].toRotationMatrix();
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(r(2, k), r0(2, k), 1e-12);
+  EXPECT_GT(b.x[0].x(), x0.x());
+}

@@ -2,6 +2,7 @@
 // cells take the exact volume fraction of the channel's pieces.
 #include <gtest/gtest.h>
 
+#include "cell_area.hpp"
 #include "flow_channels.hpp"
 #include "flow_helpers.hpp"
 
@@ -37,11 +38,11 @@ porefrac::bonds_t two_bonds() {
 
 TEST(FlowChannels, SquareFractionIsExact) {
   const double tri[8] = {0.0, 0.0, 2.0, 0.0, 0.0, 2.0, 0.0, 2.0};  // a triangle (corner twice)
-  EXPECT_DOUBLE_EQ(square_fraction(tri, 0, 0), 1.0);
-  EXPECT_DOUBLE_EQ(square_fraction(tri, 1, 0), 0.5);
-  EXPECT_DOUBLE_EQ(square_fraction(tri, 1, 1), 0.0);
+  EXPECT_DOUBLE_EQ(square_fraction(tri, 4, 0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(square_fraction(tri, 4, 1, 0), 0.5);
+  EXPECT_DOUBLE_EQ(square_fraction(tri, 4, 1, 1), 0.0);
   const double slot[8] = {0.25, -1.0, 0.75, -1.0, 0.75, 3.0, 0.25, 3.0};
-  EXPECT_DOUBLE_EQ(square_fraction(slot, 0, 1), 0.5);
+  EXPECT_DOUBLE_EQ(square_fraction(slot, 4, 0, 1), 0.5);
 }
 
 TEST(FlowChannels, ChannelIsPartlySolidUntilItsBondBreaks) {

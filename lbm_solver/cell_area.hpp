@@ -1,0 +1,47 @@
+#pragma once
+// Exact area of a convex polygon inside one lattice cell's square (lattice coordinates), for
+// the sub-cell coverage of flow channels and of prisms standing along z.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace porefrac::lbm {
+
+// Fraction of the unit square [i, i+1] x [j, j+1] inside the convex polygon of n <= 8 corners
+// xy[2k], xy[2k+1] (either orientation; repeated corners allowed).
+double square_fraction(const double* xy, int n, int i, int j);
+
+// Calls emit(i, j, k, fraction) for every cell of an nx x ny x nz grid that the convex polygon
+// xy (n corners) extruded over [z0, z1] covers, with its exact volume fraction (lattice units).
+template <class Emit>
+void for_each_prism_cell(const double* xy, int n, double z0, double z1, const int cells[3],
+                         Emit emit) {
+  double lo[2] = {xy[0], xy[1]}, hi[2] = {xy[0], xy[1]};
+  for (int c = 1; c < n; ++c)
+    for (int d = 0; d < 2; ++d) {
+      lo[d] = std::min(lo[d], xy[2 * c + d]);
+      hi[d] = std::max(hi[d], xy[2 * c + d]);
+    }
+  const int i0 = std::max(0, static_cast<int>(std::floor(lo[0])));
+  const int i1 = std::min(cells[0] - 1, static_cast<int>(std::floor(hi[0])));
+  const int j0 = std::max(0, static_cast<int>(std::floor(lo[1])));
+  const int j1 = std::min(cells[1] - 1, static_cast<int>(std::floor(hi[1])));
+  const int k0 = std::max(0, static_cast<int>(std::floor(z0)));
+  const int k1 = std::min(cells[2] - 1, static_cast<int>(std::floor(z1)));
+  struct Column {
+    int i, j;
+    double area;
+  };
+  thread_local std::vector<Column> columns;  // the polygon's area in each (i, j) square
+  columns.clear();
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i)
+      if (const double a = square_fraction(xy, n, i, j); a > 0.0) columns.push_back({i, j, a});
+  for (int k = k0; k <= k1; ++k) {
+    const double h = std::min<double>(z1, k + 1) - std::max<double>(z0, k);
+    if (h <= 0.0) continue;
+    for (const Column& c : columns) emit(c.i, c.j, k, std::min(1.0, c.area * h));
+  }
+}
+
+}  // namespace porefrac::lbm
