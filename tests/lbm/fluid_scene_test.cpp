@@ -2,6 +2,7 @@
 // the file and the key.
 #include <gtest/gtest.h>
 
+#include "psm_permeability.hpp"
 #include "scene/fluid_scene.hpp"
 #include "support/scene_text.hpp"
 
@@ -127,5 +128,42 @@ TEST(FluidScene, LatticesBeyondTheLimitsOrTheMemoryAreRefused) {
   // 10^4 cells per axis fit the axis limit, but 10^12 cells fit no machine here.
   EXPECT_NE(error_of(edit("size = [0.008, 0.008, 0.012]", "size = [5.0, 5.0, 5.0]"))
                 .find("GiB, more than the"),
+            std::string::npos);
+}
+
+// Pressure conditions beyond the compressibility bound: here c_s^2 = (dx/dt)^2 / 3 gives
+// rho c_s^2 = 1333 Pa, so 100 Pa is a density variation of 0.075 (> 0.05), 50 Pa of 0.0375.
+TEST(FluidScene, PressuresBeyondTheCompressibilityBoundAreRefused) {
+  const std::string outlet = "[fluid.boundaries]\nx_high = { type = \"pressure\", pressure = ";
+  const auto with = [&](const std::string& p, const std::string& extra = "") {
+    return edit("dx = 5.0e-4", "dx = 5.0e-4" + extra + "\n" + outlet + p + " }");
+  };
+  EXPECT_EQ(error_of(with("50.0")), "");
+  EXPECT_NE(error_of(with("100.0"))
+                .find("'fluid.lattice.max_density_variation': the pressure "
+                      "conditions differ by 100"),
+            std::string::npos);
+  EXPECT_EQ(error_of(with("100.0", "\nmax_density_variation = 0.1")), "");
+  EXPECT_NE(error_of(with("-100.0")).find("density variation of 0.075"), std::string::npos);
+  EXPECT_NE(error_of(edit("viscosity = 1.0e-4", "viscosity = 1.0e-4\npressure_ramp = -1.0"))
+                .find("'fluid.pressure_ramp': must be >= 0"),
+            std::string::npos);
+}
+
+// The channel permeability is a property of the rock: gamma is derived so that the PSM
+// permeability nu dx^2 / (2 B(gamma, tau)) equals it; below nu dx^2 / 2 (1.25e-8 m^2 here) no
+// gamma < 1 gives it.
+TEST(FluidScene, ChannelPermeabilityGivesTheGammaOfThatPermeability) {
+  const auto s = load_fluid_scene(
+      write_scene(edit("dx = 5.0e-4", "dx = 5.0e-4\nchannel_permeability = 1.0e-7")), "test");
+  EXPECT_GT(s.fluid.channel_gamma, 0.0);
+  EXPECT_LT(s.fluid.channel_gamma, 1.0);
+  EXPECT_NEAR(lbm::psm_permeability(s.fluid.channel_gamma, s.fluid.tau, s.fluid.dx), 1.0e-7, 1e-20);
+  EXPECT_NE(error_of(edit("dx = 5.0e-4", "dx = 5.0e-4\nchannel_permeability = 1.0e-8"))
+                .find("'fluid.lattice.channel_permeability': is below"),
+            std::string::npos);
+  EXPECT_NE(error_of(edit("dx = 5.0e-4",
+                          "dx = 5.0e-4\nchannel_permeability = 1.0e-7\nchannel_gamma = 0.5"))
+                .find("not both"),
             std::string::npos);
 }
