@@ -64,12 +64,19 @@ void print_setup(const FluidScene& scene, const ModelSetup& s, double particle_s
               << "\n";
 }
 
-void print_channels(const FluidSpec& f) {
+// The matrix permeability is estimated as that of an isotropic network of straight channels:
+// half the channel volume fraction times the channel permeability.
+void print_channels(const FluidSpec& f, double channel_cells) {
+  const double k = psm_permeability(f.channel_gamma, f.tau, f.dx);
+  const double phi = channel_cells / (static_cast<double>(f.cells[0]) * f.cells[1] * f.cells[2]);
   std::cout << "fluid: flow channels of the bonds at solid fraction " << f.channel_gamma
-            << " (channel permeability " << psm_permeability(f.channel_gamma, f.tau, f.dx) << " m^2"
+            << " (channel permeability " << k << " m^2"
             << (f.channel_permeability > 0.0 ? ", from fluid.lattice.channel_permeability" : "")
             << "); broken bonds "
             << (f.open_broken_channels ? "open their channels" : "keep their channels") << "\n";
+  std::cout << "fluid: channels fill " << phi << " of the box; matrix permeability about "
+            << 0.5 * phi * k << " m^2 (isotropic-network estimate: half that fraction times the "
+            << "channel permeability)\n";
 }
 
 bool due(std::int64_t n, std::int64_t every) {
@@ -125,7 +132,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     model->set_channels(
         session.await<porefrac::bonds_t>(transport::channel::kBonds, transport::channel::kOnce),
         fluid.channel_gamma);
-    print_channels(fluid);
+    print_channels(fluid, model->channel_solid() / fluid.channel_gamma);
   }
   std::cout << "fluid: " << model->boundary_links() << " boundary links\n";
   FieldWriter writer(options.out, output_window(fluid), fluid.dx);

@@ -24,6 +24,12 @@ class Model final : public FluidModel {
     channels_ = flow_channels(grid_, bonds, s_.units, gamma);
     merge_static();
   }
+  double channel_solid() const override {
+    double sum = 0.0;
+    for (const Channel& c : channels_)
+      for (const Link& l : c.links) sum += l.gamma;
+    return sum;
+  }
   std::size_t open_channels(const std::vector<std::int32_t>& bonds) override {
     const std::size_t before = channels_.size();
     std::erase_if(channels_, [&](const Channel& c) {

@@ -20,6 +20,8 @@ class FluidModel {
   virtual void set_particles(const std::vector<ParticleMotion>& p) = 0;
   // Flow channels of the bonds (seed section 3.1.1), partly solid while their bond holds.
   virtual void set_channels(const porefrac::bonds_t& bonds, double gamma) = 0;
+  // Sum over the closed channels' cells of their solid fraction (cells).
+  virtual double channel_solid() const = 0;
   // Opens the channels of these bonds (broken during the last step); returns how many opened.
   virtual std::size_t open_channels(const std::vector<std::int32_t>& bonds) = 0;
   // Fills the ghost cells; fields, probes and the update read the state after this.
