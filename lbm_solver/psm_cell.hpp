@@ -2,7 +2,7 @@
 // The partially saturated collision of one cell (seed eq. 12, generalised to several
 // particles as in waLBerla): out = f + (1 - B) delta_fluid + sum_p B_p Omega^s_p, with
 // B = B(min(1, sum gamma_p)) and B_p = B gamma_p / sum gamma. Static solids (particle < 0)
-// are at rest.
+// are at rest, and their links' loads are left unwritten (nobody reads them).
 #include <algorithm>
 #include <vector>
 
@@ -36,6 +36,13 @@ inline void psm_cell(const T* fi, const T* delta, T rho, double tau, const Link*
     const double b = b_total * links[l].gamma / gamma_sum;
     double feq_s[kQ];
     for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, vs[0], vs[1], vs[2]);
+    if (links[l].particle < 0) {  // a static solid: its load goes nowhere
+      for (int q = 0; q < kQ; ++q) {
+        const int o = kOpp[q];
+        out[q] += static_cast<T>(b * ((fi[o] - feq_s[o]) - (fi[q] - feq_s[q])));
+      }
+      continue;
+    }
     double mom[3] = {0.0, 0.0, 0.0};
     for (int q = 0; q < kQ; ++q) {
       const int o = kOpp[q];

@@ -33,6 +33,7 @@ set_tests_properties(hostile_run PROPERTIES LABELS integration TIMEOUT 120)
 
 add_executable(integration_tests integration/run_helpers.cpp integration/run_test.cpp
                integration/hydrofrac_test.cpp
+               integration/hydrofrac_physics_test.cpp
                integration/swap_test.cpp)
 target_link_libraries(integration_tests PRIVATE porefrac_lbm_lib porefrac_dem_lib GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE PF_ROOT="${PROJECT_SOURCE_DIR}"

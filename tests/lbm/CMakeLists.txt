@@ -7,7 +7,8 @@ add_executable(lbm_tests
   polyhedron_test.cpp
   flow_channel_test.cpp
   fluid_scene_test.cpp
-  open_channel_test.cpp)
+  open_channel_test.cpp
+  mass_balance_test.cpp)
 target_link_libraries(lbm_tests PRIVATE porefrac_lbm_lib GTest::gtest_main)
 # Idle OpenMP threads must sleep, not spin: tests share two cores with other tests.
 gtest_discover_tests(lbm_tests TEST_FILTER -*.Long*
