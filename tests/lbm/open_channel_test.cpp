@@ -142,6 +142,13 @@ TEST(OpenChannel, EffectiveWidthOfOffsetGrains) {
     EXPECT_LT(w_eff[t], (w + 1.0) * 1.004) << "tau " << taus[t];
   }
   EXPECT_LT(w_eff[0], w_eff[1]);
+  // The seed's BGK at tau = 0.55 (what launch/scenes/hydrofrac.toml runs): its walls are not
+  // half-way, so only the looser bound of the cells not fully covered holds.
+  const ChannelFlow bgk = channel_flow(Bgk{}, 0.55, y0, w);
+  std::printf("offset faces, BGK tau 0.55, w = %.0f: w_eff = %.4f (q / q_cubic = %.4f)\n", w,
+              bgk.w_eff(), bgk.q / bgk.q_exact);
+  EXPECT_GT(bgk.w_eff(), (w - 1.0) * 0.995);
+  EXPECT_LT(bgk.w_eff(), (w + 1.0) * 1.004);
 }
 
 // The grains are bare upright prisms, whose cells get their exact volume fraction (the cut
