@@ -18,12 +18,14 @@ find_library(LCM_LIBRARY lcm REQUIRED)
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
 find_program(LCM_GEN lcm-gen REQUIRED)
 
+# Before the solvers: CGAL's package (dem_solver) declares BUILD_TESTING off when it is first.
+include(CTest)
+
 add_subdirectory(messages)
 add_subdirectory(coupler)
 add_subdirectory(dem_solver)
 add_subdirectory(lbm_solver)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

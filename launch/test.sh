@@ -9,4 +9,4 @@ source "$PF_ROOT/launch/lib/deps.sh"
 pf_prepare || exit 1
 export PF_BUILD
 if [ $# -eq 0 ]; then set -- -LE long; fi
-exec ctest --test-dir "$PF_BUILD" -j "$(nproc)" --output-on-failure "$@"
+exec ctest --test-dir "$PF_BUILD" -j "$(nproc)" --output-on-failure --no-tests=error "$@"
