@@ -8,6 +8,7 @@ add_executable(lbm_tests
   flow_channel_test.cpp
   fluid_scene_test.cpp
   open_channel_test.cpp
+  pressure_load_test.cpp
   mass_balance_test.cpp)
 target_link_libraries(lbm_tests PRIVATE porefrac_lbm_lib GTest::gtest_main)
 # Idle OpenMP threads must sleep, not spin: tests share two cores with other tests.
