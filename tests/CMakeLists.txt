@@ -32,7 +32,7 @@ add_test(NAME hostile_run
 set_tests_properties(hostile_run PROPERTIES LABELS integration TIMEOUT 120)
 
 add_executable(integration_tests integration/run_helpers.cpp integration/run_test.cpp
-               integration/hydrofrac_test.cpp
+               integration/hydrofrac_test.cpp integration/channel_network_test.cpp
                integration/hydrofrac_physics_test.cpp
                integration/swap_test.cpp)
 target_link_libraries(integration_tests PRIVATE porefrac_lbm_lib porefrac_dem_lib GTest::gtest_main)
