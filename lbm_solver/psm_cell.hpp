@@ -36,20 +36,16 @@ inline void psm_cell(const T* fi, const T* delta, T rho, double tau, const Link*
     const double b = b_total * links[l].gamma / gamma_sum;
     double feq_s[kQ];
     for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, vs[0], vs[1], vs[2]);
-    if (links[l].particle < 0) {  // a static solid: its load goes nowhere
-      for (int q = 0; q < kQ; ++q) {
-        const int o = kOpp[q];
-        out[q] += static_cast<T>(b * ((fi[o] - feq_s[o]) - (fi[q] - feq_s[q])));
-      }
-      continue;
-    }
+    const bool moving = links[l].particle >= 0;  // a static solid's load goes nowhere
     double mom[3] = {0.0, 0.0, 0.0};
     for (int q = 0; q < kQ; ++q) {
       const int o = kOpp[q];
       const double omega_s = b * ((fi[o] - feq_s[o]) - (fi[q] - feq_s[q]));
       out[q] += static_cast<T>(omega_s);
-      for (int a = 0; a < 3; ++a) mom[a] += omega_s * kE[q][a];
+      if (moving)
+        for (int a = 0; a < 3; ++a) mom[a] += omega_s * kE[q][a];
     }
+    if (!moving) continue;
     Load& L = loads[l];
     for (int a = 0; a < 3; ++a) L.force[a] = -mom[a];
     L.torque[0] = r[1] * L.force[2] - r[2] * L.force[1];

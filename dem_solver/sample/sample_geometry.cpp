@@ -1,5 +1,7 @@
 #include "sample/sample_geometry.hpp"
 
+#include "scene/limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -77,13 +79,12 @@ SampleGeometry read_sample_geometry(const TableReader& t, const scene::DomainSpe
   const double area = polygon_area(g.outline);
   if (t.has("elements")) {
     g.elements = t.integer("elements");
-    if (g.elements < 2 || g.elements > kMaxSampleElements)
-      t.fail("elements",
-             "must be in 2.." + std::to_string(static_cast<long long>(kMaxSampleElements)));
+    if (g.elements < 2 || g.elements > kMaxParticles)
+      t.fail("elements", "must be in 2.." + std::to_string(static_cast<long long>(kMaxParticles)));
   } else {
     g.element_size = t.positive("element_size");
     // An equilateral triangle of side element_size has area sqrt(3)/4 element_size^2.
-    if (area / (0.433 * g.element_size * g.element_size) > kMaxSampleElements)
+    if (area / (0.433 * g.element_size * g.element_size) > kMaxParticles)
       t.fail("element_size", "too small: the sample would have more than 1e6 triangles");
   }
   if (t.has("boundary_spacing")) {
@@ -91,7 +92,7 @@ SampleGeometry read_sample_geometry(const TableReader& t, const scene::DomainSpe
     double perimeter = 0.0;
     for (std::size_t i = 0; i < g.outline.size(); ++i)
       perimeter += (g.outline[(i + 1) % g.outline.size()] - g.outline[i]).norm();
-    if (perimeter / g.boundary_spacing > kMaxSampleElements)
+    if (perimeter / g.boundary_spacing > kMaxParticles)
       t.fail("boundary_spacing", "too small: the outline would have more than 1e6 segments");
   }
   g.min_angle_deg = t.number("min_angle", 20.7);

@@ -15,9 +15,6 @@
 
 namespace porefrac::dem {
 
-// Most triangles a sample may have (the scene's particle limit, scene/solid_spec.cpp).
-inline constexpr double kMaxSampleElements = 1e6;
-
 struct SampleHole {
   Eigen::Vector2d centre{0.0, 0.0};
   double radius = 0.0;

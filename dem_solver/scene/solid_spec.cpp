@@ -1,5 +1,7 @@
 #include "scene/solid_spec.hpp"
 
+#include "scene/limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,8 +15,6 @@ using scene::TableReader;
 
 const std::set<std::string> kFixable{"x", "y", "z", "rotation", "planar", "all"};
 constexpr std::int64_t kMaxGridCells = 100000;
-// Most particles a scene may hold (every count sizes arrays before anything runs).
-constexpr double kMaxParticles = 1e6;
 
 void check_inside(const TableReader& t, const SphereSpec& s, const scene::DomainSpec& d) {
   for (int a = 0; a < 3; ++a)
@@ -147,6 +147,7 @@ SolidSpec read_solid(const TableReader& t, const scene::RunScene& run) {
            "at least one particle is needed (spheres, prisms, boxes, prism_grid or sample)");
   double particles = static_cast<double>(s.spheres.size() + s.prisms.size() + s.boxes.size());
   for (const auto& g : s.prism_grids) particles += 2.0 * g.nx * g.ny;
+  if (s.sample) particles += static_cast<double>(s.sample->geometry.elements);
   if (particles > kMaxParticles)
     t.fail(s.prism_grids.empty() ? "spheres" : "prism_grid",
            "the scene has " + std::to_string(static_cast<long long>(particles)) +

@@ -20,6 +20,20 @@ inline void periodic(ModelSetup& s, int axis) {
   s.boundaries.faces[2 * axis + 1] = Periodic{};
 }
 
+// An axis-aligned box core centred on the body origin, faces counter-clockwise seen from outside.
+inline ConvexPolyhedron box_core(double hx, double hy, double hz) {
+  return ConvexPolyhedron(
+      {{-hx, -hy, -hz},
+       {hx, -hy, -hz},
+       {hx, hy, -hz},
+       {-hx, hy, -hz},
+       {-hx, -hy, hz},
+       {hx, -hy, hz},
+       {hx, hy, hz},
+       {-hx, hy, hz}},
+      {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}});
+}
+
 inline FieldWindow whole(const ModelSetup& s) {
   FieldWindow w;
   w.hi = s.cells;

@@ -17,20 +17,6 @@ using namespace porefrac::lbm::test;
 
 namespace {
 
-// An axis-aligned box centred on the body origin, faces counter-clockwise seen from outside.
-ConvexPolyhedron box(double hx, double hy, double hz) {
-  return ConvexPolyhedron(
-      {{-hx, -hy, -hz},
-       {hx, -hy, -hz},
-       {hx, hy, -hz},
-       {-hx, hy, -hz},
-       {-hx, -hy, hz},
-       {hx, -hy, hz},
-       {hx, hy, hz},
-       {-hx, hy, hz}},
-      {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}});
-}
-
 struct ChannelFlow {
   double q;             // volumetric flux per unit depth (z), see channel_flow
   double q_unweighted;  // sum of u_x over the cells of solid fraction < 1, for comparison
@@ -55,7 +41,7 @@ ChannelFlow channel_flow(Collision c, double tau, double y0, double w, int depth
   const double nu = (tau - 0.5) / 3.0, umax = 0.01;
   s.update.accel[0] = 8.0 * nu * umax / (w * w);
   const double big = 20.0;  // half extent of the grains, far beyond the lattice
-  const ConvexPolyhedron core = box(big, big, big);
+  const ConvexPolyhedron core = box_core(big, big, big);
   std::vector<ParticleMotion> grains{
       ParticleMotion{
           {nx / 2.0, y0 - big, nz / 2.0}, {0, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core},
@@ -180,7 +166,7 @@ TEST(OpenChannel, WeightedCellVelocitySumIsThePopulationFluxAcrossAPlane) {
   BoundarySetup b;
   for (auto& face : b.faces) face = Periodic{};
   const Boundaries faces(g, b);
-  const ConvexPolyhedron core = box(20, 20, 20);
+  const ConvexPolyhedron core = box_core(20, 20, 20);
   const std::vector<ParticleMotion> grains{
       ParticleMotion{{1, y0 - 20, 0.5}, {0, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core},
       ParticleMotion{{1, y0 + w + 20, 0.5}, {0, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core}};

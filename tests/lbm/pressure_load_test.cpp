@@ -19,16 +19,7 @@ TEST(PressureLoad, GrainSealingAChannelCarriesThePressureDifference) {
   const int nx = 24, ny = 8, nz = 2;
   // A box core of x-thickness 6.6 cells reaching beyond the channel in y and z.
   const double hx = 3.3, hy = 20.0, hz = 20.0;
-  const ConvexPolyhedron core(
-      {{-hx, -hy, -hz},
-       {hx, -hy, -hz},
-       {hx, hy, -hz},
-       {-hx, hy, -hz},
-       {-hx, -hy, hz},
-       {hx, -hy, hz},
-       {hx, hy, hz},
-       {-hx, hy, hz}},
-      {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}});
+  const ConvexPolyhedron core = box_core(hx, hy, hz);
   ASSERT_GE(core.prism_base(), 0);
   for (double tau : {0.55, 0.8}) {
     ModelSetup s = lattice_setup(nx, ny, nz, tau);
