@@ -102,6 +102,8 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
       if (n % scene.run.output_every != 0) writer.write(cmd.time, bodies, model.hydro.force);
       writer.write_xdmf();
       std::cout << "solid: " << total_breaks << " bonds broke\n";
+      for (const auto& e : model.effects)
+        if (const std::string line = e->report(); !line.empty()) std::cout << line << "\n";
       session.finish(n, state_checksum(bodies));
       return 0;
     }

@@ -102,6 +102,15 @@ void CohesionEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
         mat_.normal_modulus * a * s.eps_n * s.n + mat_.tangential_modulus * a * s.eps_t * s.t;
   }
   for (long k = 0; k < n; ++k) {
+    if (!bonds_.intact[k] || breaks_[k]) continue;
+    const double ratio = (state_[k].eps_n + state_[k].eps_t) / bonds_.threshold[k];
+    if (ratio > peak_ratio_) {
+      peak_ratio_ = ratio;
+      peak_bond_ = bonds_.id[k];
+      peak_time_ = step.time;
+    }
+  }
+  for (long k = 0; k < n; ++k) {
     if (breaks_[k]) {
       const BondState& s = state_[k];
       bonds_.intact[k] = 0;
@@ -117,6 +126,14 @@ void CohesionEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
     loads.torque[i] += (s.end_a - b.x[i]).cross(force_[k]);
     loads.torque[j] -= (s.end_b - b.x[j]).cross(force_[k]);
   }
+}
+
+std::string CohesionEffect::report() const {
+  if (peak_bond_ < 0) return {};
+  std::ostringstream os;
+  os << "solid: peak load of an intact bond (|eps_n| + |eps_t|) / eps_th = " << peak_ratio_
+     << " (bond " << peak_bond_ << ", t = " << peak_time_ << " s)";
+  return os.str();
 }
 
 void CohesionEffect::add_stiffness(const Bodies&, std::vector<double>& k) const {

@@ -19,6 +19,9 @@ class CohesionEffect final : public Effect {
   std::string name() const override { return "cohesion"; }
   void add(const Bodies& b, Loads& loads, const Substep& step) override;
   void add_stiffness(const Bodies& b, std::vector<double>& k) const override;
+  // The highest load ratio (|eps_n| + |eps_t|) / eps_th an intact bond reached, where and when:
+  // how far a run that broke nothing was from breaking.
+  std::string report() const override;
 
  private:
   Bonds& bonds_;
@@ -26,6 +29,9 @@ class CohesionEffect final : public Effect {
   std::vector<Vec3> force_;  // per bond, on a
   std::vector<BondState> state_;
   std::vector<char> breaks_;
+  double peak_ratio_ = 0.0;
+  std::int32_t peak_bond_ = -1;
+  double peak_time_ = 0.0;
 };
 
 // Reader for effects/registry.cpp: [solid.bonds] (moduli, threshold and its meaning, Weibull

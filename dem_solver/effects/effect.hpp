@@ -39,6 +39,8 @@ class Effect {
   virtual double damping_ratio() const { return 0.0; }
   // Any other limit on the substep (s); kNoLimit when it imposes none.
   virtual double critical_dt(const Bodies&) const { return kNoLimit; }
+  // A line for the end-of-run log (empty: nothing to say).
+  virtual std::string report() const { return {}; }
 };
 
 struct Model;

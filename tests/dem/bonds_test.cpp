@@ -27,6 +27,17 @@ Bodies row_of_boxes(int n) {
   return b;
 }
 
+// Two bonded boxes (threshold 0.01), both kinematic; the second slides along y at speed u.
+Bonds sheared_pair(test::Sim& s, double u) {
+  s.b = row_of_boxes(2);
+  Bonds bonds = find_bonds(s.b, -1.0);
+  bonds.threshold = {0.01};
+  s.b.fixed[0] = kFixAll;
+  s.b.fixed[1] = kFixAll;
+  s.b.v[1] = Vec3(0, u, 0);
+  return bonds;
+}
+
 }  // namespace
 
 TEST(DemBonds, GeometryFromSharedFace) {
@@ -82,13 +93,8 @@ TEST(DemBonds, ChainUnderSlowTensionBreaksWeakestBondAtItsThreshold) {
 
 TEST(DemBonds, ShearedPairBreaksInShearMode) {
   test::Sim s;
-  s.b = row_of_boxes(2);
-  Bonds bonds = find_bonds(s.b, -1.0);
-  bonds.threshold = {0.01};
-  s.b.fixed[0] = kFixAll;
-  s.b.fixed[1] = kFixAll;
   const double u = 1e-3;
-  s.b.v[1] = Vec3(0, u, 0);
+  Bonds bonds = sheared_pair(s, u);
   s.effects.push_back(
       std::make_unique<CohesionEffect>(bonds, BondMaterial{kModulus, 0.5 * kModulus}));
   const double dt = 1e-6;
@@ -108,4 +114,25 @@ TEST(DemBonds, ShearedPairBreaksInShearMode) {
   const double area = (kSide - 2 * kR) * (kSide - 2 * kR);
   EXPECT_NEAR(f_before.y() / (0.5 * kModulus * area * 0.01), 1.0, 2e-3);
   EXPECT_NEAR(f_before.x(), 0.0, 1e-9);
+}
+
+TEST(DemBonds, ReportsThePeakLoadOfAnUnbrokenBond) {
+  test::Sim s;
+  const double u = 1e-3;  // eps_t = u t / L0 reaches 0.6 eps_th at t = 6 us
+  Bonds bonds = sheared_pair(s, u);
+  auto cohesion = std::make_unique<CohesionEffect>(bonds, BondMaterial{kModulus, kModulus});
+  const CohesionEffect& c = *cohesion;
+  s.effects.push_back(std::move(cohesion));
+  EXPECT_EQ(c.report(), "");  // no step yet: nothing to say
+  const double dt = 1e-6, t_end = 0.6 * 0.01 * 2 * kR / u;
+  while (s.t < t_end - 0.5 * dt) s.step(dt);
+  ASSERT_TRUE(bonds.events.empty());
+  const std::string line = c.report();
+  const std::string key = "eps_th = ";
+  const auto at = line.find(key);
+  ASSERT_NE(at, std::string::npos) << line;
+  // The last substep evaluated the bond at t_end - dt.
+  const double expected = u * (t_end - dt) / (2 * kR) / 0.01;
+  EXPECT_NEAR(std::stod(line.substr(at + key.size())) / expected, 1.0, 1e-3) << line;
+  EXPECT_NE(line.find("bond 0"), std::string::npos) << line;
 }
