@@ -23,8 +23,8 @@ pre-crack is the source. A pre-crack away from the hole is part of the fracture 
 source. Outlet vertices lie on the outlet side (coordinate within 1e-6 of the vertex extent of
 the extreme value). If the pre-crack alone connects them, the breakthrough time is 0. An
 isolated crack that reaches neither the hole nor a fed pre-crack never counts.
-networkx is not used (it is not installed here): a small union-find does the incremental
-connectivity, which is all the analysis needs.
+A small union-find does the incremental connectivity, which is all this summary needs (the
+fracture tree and q_m are launch/fracture_analysis.py's).
 
 Summary keys: failures {total, tensile, shear, shear_fraction, first_break_time,
 last_break_time, unmatched_bonds}, breakthrough_time, breakthrough_failure (1-based index, in

@@ -190,12 +190,15 @@ if [ -f "$out/particles.h5" ] && [ -x /usr/bin/python3 ] &&
   /usr/bin/python3 -c "import h5py, matplotlib" 2>/dev/null; then
   /usr/bin/python3 "$PF_ROOT/launch/plot_particles.py" "$out" 2>"$out/plot.log" ||
     echo "run.sh: plotting failed (see $out/plot.log)" >&2
-  # A meshed sample: the fracture summary (into summary.json) and the hydrofracturing figures.
+  # A meshed sample: the fracture summary (into summary.json), the fracture tree and q_m
+  # (fracture_analysis.json) and the hydrofracturing figures.
   if [ -f "$out/sample.h5" ]; then
     /usr/bin/python3 "$PF_ROOT/launch/fracture_summary.py" "$out" --update-summary \
       >"$out/fracture.json" 2>>"$out/plot.log" &&
+      /usr/bin/python3 "$PF_ROOT/launch/fracture_analysis.py" "$out" >/dev/null \
+        2>>"$out/plot.log" &&
       /usr/bin/python3 "$PF_ROOT/launch/plot_hydrofrac.py" "$out" >>"$out/plot.log" 2>&1 ||
-      echo "run.sh: fracture summary or plots failed (see $out/plot.log)" >&2
+      echo "run.sh: fracture summary, analysis or plots failed (see $out/plot.log)" >&2
   fi
 fi
 echo "run.sh: done; output in $out"

@@ -49,3 +49,6 @@ add_subdirectory(coupler)
 add_test(NAME fracture_summary
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch/test_fracture_summary.py)
 set_tests_properties(fracture_summary PROPERTIES LABELS unit TIMEOUT 60)
+add_test(NAME fracture_tree
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch/test_fracture_tree.py)
+set_tests_properties(fracture_tree PROPERTIES LABELS unit TIMEOUT 60)
