@@ -52,3 +52,11 @@ set_tests_properties(fracture_summary PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME fracture_tree
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch/test_fracture_tree.py)
 set_tests_properties(fracture_tree PROPERTIES LABELS unit TIMEOUT 60)
+# The parameter study: TOML emitter, overrides, report on a synthetic study, dry run.
+add_test(NAME study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch/test_study.py)
+set_tests_properties(study PROPERTIES LABELS unit TIMEOUT 120)
+# The quick study itself (10 reduced runs, about 2 minutes on 2 cores), and its resume.
+add_test(NAME study_quick
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/study_quick.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test_runs/study_quick)
+set_tests_properties(study_quick PROPERTIES LABELS integration TIMEOUT 900)
