@@ -88,16 +88,47 @@ def cell_stats(rows):
     return out
 
 
+def _pairs(rows, group):
+    """(run of `group`, the main run of the same h_s, dp and seed or None), by h_s down."""
+    for f in sorted((r for r in rows if r["group"] == group), key=lambda r: -r["h_s"]):
+        yield f, next((r for r in rows if r["group"] == "main" and (r["h_s"], r["pressure_pa"],
+                       r["seed"]) == (f["h_s"], f["pressure_pa"], f["seed"])), None)
+
+
 def appendix_b(rows):
     """The fine runs beside the coarse main run of the same h_s, dp and seed."""
-    out = []
-    for f in sorted((r for r in rows if r["group"] == "appendix_b"), key=lambda r: -r["h_s"]):
-        c = next((r for r in rows if r["group"] == "main" and (r["h_s"], r["pressure_pa"],
-                  r["seed"]) == (f["h_s"], f["pressure_pa"], f["seed"])), None)
-        out.append({"h_s": f["h_s"], "pressure_pa": f["pressure_pa"], "seed": f["seed"],
-                    "fine": _pick(f), "coarse": _pick(c) if c else None,
-                    "seed_shear_percent": SEED_APPENDIX_B.get(f["h_s"])})
-    return out
+    return [{"h_s": f["h_s"], "pressure_pa": f["pressure_pa"], "seed": f["seed"],
+             "fine": _pick(f), "coarse": _pick(c) if c else None,
+             "seed_shear_percent": SEED_APPENDIX_B.get(f["h_s"])}
+            for f, c in _pairs(rows, "appendix_b")]
+
+
+def resolution(rows):
+    """The coarser-lattice runs beside the main run they copy (a self-consistency check)."""
+    return [{"h_s": f["h_s"], "pressure_pa": f["pressure_pa"], "seed": f["seed"],
+             "coarse_lattice": _pick(f), "base_lattice": _pick(c) if c else None}
+            for f, c in _pairs(rows, "resolution")]
+
+
+def resolution_lines(res):
+    if not res:
+        return []
+    lines = ["(4) lattice resolution (self-consistency, no published value): base vs 2 dx"]
+    for a in res:
+        b, c = a["base_lattice"], a["coarse_lattice"]
+        lines.append(f"    h_s {a['h_s']:g}, {a['pressure_pa'] / 1e3:g} kPa: q_m {_qm(b)} vs "
+                     f"{_qm(c)}, shear {_pct(b)} vs {_pct(c)}, failures "
+                     f"{b['failures'] if b else 'n/a'} vs {c['failures']}")
+    return lines
+
+
+def _pct(r):
+    return f"{100 * r['shear_fraction']:.3g} %" if r and r["shear_fraction"] is not None \
+        else "n/a"
+
+
+def _qm(r):
+    return f"{r['q_m']:.3g}" if r and r["q_m"] is not None else "n/a"
 
 
 def _pick(r):
@@ -176,12 +207,9 @@ def trends(rows, cells, appb):
     lines.append("(3) App. B, seed at 240 kPa: shear 53.33 % (h_s 0.23) vs 25 % (h_s 0.04)")
     for a in appb:
         f, c = a["fine"], a["coarse"]
-        pct = lambda r: f"{100 * r['shear_fraction']:.3g} %" if r and r["shear_fraction"] \
-            is not None else "n/a"
-        qm = lambda r: f"{r['q_m']:.3g}" if r and r["q_m"] is not None else "n/a"
         lines.append(f"    h_s {a['h_s']:g}, {a['pressure_pa'] / 1e3:g} kPa: fine "
-                     f"({f['elements_reached'] or f['elements']} el.) shear {pct(f)}, q_m {qm(f)};"
-                     f" coarse shear {pct(c)}, q_m {qm(c)}")
+                     f"({f['elements_reached'] or f['elements']} el.) shear {_pct(f)}, q_m "
+                     f"{_qm(f)}; coarse shear {_pct(c)}, q_m {_qm(c)}")
     fine = {a["h_s"]: a["fine"]["shear_fraction"] for a in appb}
     if fine.get(hi) is not None and fine.get(lo) is not None:
         holds = fine[hi] > fine[lo]
@@ -275,8 +303,9 @@ def report(study_dir):
     rows = load_rows(study_dir)
     if not rows:
         return None
-    cells, appb = cell_stats(rows), appendix_b(rows)
+    cells, appb, res = cell_stats(rows), appendix_b(rows), resolution(rows)
     lines, verdict = trends(rows, cells, appb)
+    lines += resolution_lines(res)
     wt = wall_time(study_dir)
     with open(os.path.join(study_dir, "study.csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -285,7 +314,7 @@ def report(study_dir):
             w.writerow(["" if r[k] is None else r[k] for k in COLUMNS])
     failed = [r["name"] for r in rows if r["status"] != "ok"]
     doc = {"runs": [{k: r[k] for k in COLUMNS} for r in rows], "cells": cells,
-           "appendix_b": appb, "trends": verdict, "verdict": lines, "failed_runs": failed,
+           "appendix_b": appb, "resolution": res, "trends": verdict, "verdict": lines, "failed_runs": failed,
            "wall_time": wt}
     with open(os.path.join(study_dir, "study.json"), "w") as f:
         json.dump(doc, f, indent=2)

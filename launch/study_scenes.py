@@ -16,7 +16,11 @@ triangles too small for the 1.2 mm dilation radius, and spacings below 0.0053 m 
 or need more DEM substeps than the scene's, so the study uses 0.0053 m (989 elements reached,
 1412 interior edges; seed: 1309). --quick, on tests/scenes/hydrofrac_small.toml: h_s {0.23,
 0.04} x dp {180, 300} kPa x seed 1..2, and the pair at 300 kPa with 120 elements (119 reached;
-doubling needs more substeps from 134 on).
+doubling needs more substeps from 134 on). The full grid adds the "resolution" pair: the main
+run of seed 1 at 240 kPa, both h_s, on a lattice twice as coarse at the same tau and channel
+permeability (dx 0.8 mm, dt x 4, DEM substeps x 4; name suffix _dx2). The quick sample has no
+such pair: at dx 1.6 mm even fully solid cells conduct more than its channels (the fluid
+refuses the scene), and a finer lattice costs 32 times as much.
 
 Overrides, and nothing else: solid.bonds.heterogeneity, the pressure of every pressure entry
 of [[fluid.inlets]], run.seed, solid.sample.mesh_seed (only where the base scene has it: a
@@ -33,9 +37,11 @@ import tomllib
 
 HS = (0.23, 0.04)
 FULL = {"pressures": (120e3, 180e3, 240e3, 300e3), "seeds": (1, 2, 3, 4, 5),
-        "fine": {"pressure": 240e3, "seed": 1, "elements": 989, "boundary_spacing": 0.0053}}
+        "fine": {"pressure": 240e3, "seed": 1, "elements": 989, "boundary_spacing": 0.0053},
+        "lattice": {"pressure": 240e3, "seed": 1, "factor": 2}}
 QUICK = {"pressures": (180e3, 300e3), "seeds": (1, 2),
          "fine": {"pressure": 300e3, "seed": 1, "elements": 120}}
+MAX_SUBSTEPS = 100000  # the solid scene's bound
 
 
 class StudyError(Exception):
@@ -128,9 +134,32 @@ def _table(doc, dotted):
     return t
 
 
-def apply_overrides(base, h_s, pressure_pa, seed, elements=None, boundary_spacing=None):
+def coarser_lattice(doc, factor):
+    """The same sample on a lattice `factor` times coarser at the same relaxation time: dx x f,
+    dt x f^2, DEM substeps x f^2 (the same DEM substep), and the channels' permeability held
+    (a channel_gamma is replaced by the permeability it gives at the base lattice)."""
+    lattice = _table(doc, "fluid.lattice")
+    run, fluid, solid = _table(doc, "run"), _table(doc, "fluid"), _table(doc, "solid")
+    dx, dt, nu = lattice["dx"], run["dt"], fluid["viscosity"]
+    if "channel_gamma" in lattice:
+        tau = 3 * nu * dt / dx**2 + 0.5
+        g, s = lattice.pop("channel_gamma"), tau - 0.5
+        b = g * s / ((1 - g) + s)  # seed eq. 14
+        lattice["channel_permeability"] = s / 3 / (2 * b) * dx**2
+    lattice["dx"] = dx * factor
+    run["dt"] = dt * factor**2
+    substeps = solid.get("substeps", 1) * factor**2
+    if substeps > MAX_SUBSTEPS:
+        raise StudyError(f"solid.substeps: the coarser lattice needs {substeps} substeps")
+    solid["substeps"] = substeps
+
+
+def apply_overrides(base, h_s, pressure_pa, seed, elements=None, boundary_spacing=None,
+                    lattice_factor=None):
     """A copy of the base scene dict with the study's keys set."""
     doc = copy.deepcopy(base)
+    if lattice_factor is not None:
+        coarser_lattice(doc, lattice_factor)
     bonds = _table(doc, "solid.bonds")
     if "weibull_shape" in bonds:
         raise StudyError("base scene sets solid.bonds.weibull_shape; the study sets "
@@ -153,9 +182,10 @@ def apply_overrides(base, h_s, pressure_pa, seed, elements=None, boundary_spacin
     return doc
 
 
-def run_name(h_s, pressure_pa, seed, elements=None):
+def run_name(h_s, pressure_pa, seed, elements=None, lattice_factor=None):
     name = f"hs{h_s:g}_p{pressure_pa / 1e3:g}k_s{seed}"
-    return name + (f"_e{elements}" if elements is not None else "")
+    name += f"_e{elements}" if elements is not None else ""
+    return name + (f"_dx{lattice_factor}" if lattice_factor is not None else "")
 
 
 def plan(base_doc, quick):
@@ -176,6 +206,13 @@ def plan(base_doc, quick):
         runs.append({"name": run_name(h_s, fine["pressure"], fine["seed"], fine["elements"]),
                      "group": "appendix_b", "h_s": h_s, "pressure_pa": fine["pressure"],
                      "seed": fine["seed"], "elements": fine["elements"], "extra": extra})
+    lat = grid.get("lattice")
+    for h_s in HS if lat else ():
+        runs.append({"name": run_name(h_s, lat["pressure"], lat["seed"],
+                                      lattice_factor=lat["factor"]),
+                     "group": "resolution", "h_s": h_s, "pressure_pa": lat["pressure"],
+                     "seed": lat["seed"], "elements": coarse, "lattice_factor": lat["factor"],
+                     "extra": {"lattice_factor": lat["factor"]}})
     return runs
 
 
@@ -212,6 +249,7 @@ def write_study(base_path, out_dir, quick, dry_run=False):
             with open(scene, "w") as f:
                 f.write(text)
             params = {k: r[k] for k in ("h_s", "pressure_pa", "seed", "elements", "group")}
+            params["lattice_factor"] = r.get("lattice_factor", 1)
             params["scene"] = os.path.abspath(scene)
             with open(os.path.join(scenes, r["name"] + ".json"), "w") as f:
                 json.dump(params, f, indent=2)

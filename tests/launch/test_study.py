@@ -114,11 +114,27 @@ class Overrides(unittest.TestCase):
         with self.assertRaisesRegex(ss.StudyError, "weibull_shape"):
             ss.apply_overrides(base, 0.04, 1e5, 2)
 
+    def test_coarser_lattice_keeps_tau_and_channel_permeability(self):
+        base = load(FULL)
+        doc = ss.apply_overrides(base, 0.23, 240e3, 1, lattice_factor=2)
+        lat, run = doc["fluid"]["lattice"], doc["run"]
+        self.assertAlmostEqual(lat["dx"], 2 * base["fluid"]["lattice"]["dx"])
+        self.assertAlmostEqual(run["dt"], 4 * base["run"]["dt"])
+        self.assertEqual(doc["solid"]["substeps"], 4 * base["solid"]["substeps"])
+        self.assertNotIn("channel_gamma", lat)
+        # gamma 0.8 at tau = 0.5499: B = 0.8 s / (0.2 + s), k = (s / 3) dx^2 / (2 B) (eq. 14)
+        nu, dt, dx = base["fluid"]["viscosity"], base["run"]["dt"], base["fluid"]["lattice"]["dx"]
+        s_ = 3 * nu * dt / dx**2
+        b = 0.8 * s_ / (0.2 + s_)
+        self.assertAlmostEqual(lat["channel_permeability"] / (s_ / 3 * dx**2 / (2 * b)), 1.0)
+        self.assertAlmostEqual(lat["channel_permeability"] / 8.3e-9, 1.0, delta=0.01)
+
     def test_grid(self):
         full = ss.plan(load(FULL), quick=False)
-        self.assertEqual(len(full), 42)
-        self.assertEqual(len({r["name"] for r in full}), 42)
+        self.assertEqual(len(full), 44)
+        self.assertEqual(len({r["name"] for r in full}), 44)
         self.assertEqual(sum(r["group"] == "appendix_b" for r in full), 2)
+        self.assertEqual(sum(r["group"] == "resolution" for r in full), 2)
         self.assertIn("hs0.23_p240k_s1", {r["name"] for r in full})
         quick = ss.plan(load(SMALL), quick=True)
         self.assertEqual(len(quick), 10)
@@ -279,10 +295,10 @@ class StudySh(unittest.TestCase):
             self.assertEqual(sum(r.endswith("_e120") for r in runs), 2)
             self.assertFalse(os.path.exists(out))
 
-    def test_dry_run_full_lists_42_runs(self):
+    def test_dry_run_full_lists_44_runs(self):
         p = self.run_sh("--dry-run", "--out", "/nonexistent/study")
         self.assertEqual(p.returncode, 0, p.stderr)
-        self.assertEqual(sum(line.startswith("hs") for line in p.stdout.splitlines()), 42)
+        self.assertEqual(sum(line.startswith("hs") for line in p.stdout.splitlines()), 44)
 
     def test_bad_arguments_exit_2_with_one_line(self):
         for args in (["--cores", "0"], ["--cores", "two"], ["--cores"], ["--bogus"],
