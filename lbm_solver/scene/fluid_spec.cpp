@@ -19,6 +19,13 @@ using scene::TableReader;
 // Cells along one axis: beyond any lattice that fits in memory, and far inside int.
 constexpr double kMaxCellsPerAxis = 1 << 20;
 
+// A number as %g (std::to_string prints small permeabilities as 0.000000).
+std::string shortest(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
 std::string one_of(const TableReader& t, const std::string& key, const std::string& fallback,
                    std::initializer_list<const char*> allowed) {
   const std::string v = t.string(key, fallback);
@@ -131,7 +138,7 @@ void read_lattice(const TableReader& t, const scene::RunSpec& run, const scene::
     if (!(f.channel_gamma > 0.0 && f.channel_gamma < 1.0))
       t.fail("channel_permeability",
              "is below what a partly solid cell can give at this dx and tau (nu dx^2 / 2 = " +
-                 std::to_string((f.tau - 0.5) / 3.0 * f.dx * f.dx / 2.0) + " m^2)");
+                 shortest((f.tau - 0.5) / 3.0 * f.dx * f.dx / 2.0) + " m^2)");
   }
   t.reject_unknown();
 }
