@@ -60,3 +60,8 @@ add_test(NAME study_quick
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/study_quick.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test_runs/study_quick)
 set_tests_properties(study_quick PROPERTIES LABELS integration TIMEOUT 900)
+# The hard-case suite: scenes under tests/scenes/hard/ that must stay bounded or be refused.
+add_test(NAME hard_cases COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard/run_hard.py
+                                 ${PROJECT_BINARY_DIR}/test_runs/hard)
+set_tests_properties(hard_cases PROPERTIES LABELS integration TIMEOUT 600
+                     ENVIRONMENT PF_BUILD=${PROJECT_BINARY_DIR})

@@ -9,7 +9,8 @@ namespace porefrac::lbm {
 struct FluidScene : scene::RunScene {
   FluidSpec fluid;
   // Largest expected fluid speed in lattice units: fluid.lattice.velocity_scale when given,
-  // else `particle_speed` (m/s, the solid's estimate from SHAPES).
+  // else `particle_speed` (m/s, the solid's estimate from SHAPES), or the fastest velocity
+  // face or inlet when that is faster.
   double expected_lattice_speed(double particle_speed = 0.0) const;
 };
 

@@ -70,6 +70,28 @@ TEST(FluidScene, ExcessiveMachNumberIsRefusedWithTheKnobToTurn) {
   EXPECT_THROW(porefrac::lbm::check_mach(s, 2.0), porefrac::scene::SceneError);
 }
 
+// A velocity face or inlet sets the fluid's speed itself: dx / dt = 2 m/s here, so 0.5 m/s is
+// lattice Mach 0.43 (refused, max_mach 0.3) and 0.2 m/s is Mach 0.17.
+TEST(FluidScene, VelocityInletsBeyondTheMachBoundAreRefused) {
+  const auto face = [](const std::string& u) {
+    return kGoodScene + "[fluid.boundaries]\nx_low = { type = \"velocity\", velocity = [" + u +
+           ", 0.0, 0.0] }\n";
+  };
+  EXPECT_EQ(error_of(face("0.2")), "");
+  EXPECT_NE(error_of(face("0.5")).find("'fluid.boundaries.x_low': velocity gives lattice Mach"),
+            std::string::npos)
+      << error_of(face("0.5"));
+  const std::string inlet =
+      "[[fluid.inlets]]\nface = \"x_low\"\ntype = \"velocity\"\nvelocity = [0.5, 0.0, 0.0]\n"
+      "min = [0.001, 0.001]\nmax = [0.004, 0.004]\n";
+  EXPECT_NE(
+      error_of(kGoodScene + inlet).find("'fluid.inlets': a velocity inlet gives lattice Mach"),
+      std::string::npos)
+      << error_of(kGoodScene + inlet);
+  const auto s = load_fluid_scene(write_scene(face("0.2")), "test");
+  EXPECT_NEAR(s.expected_lattice_speed(0.0), 0.1, 1e-12);
+}
+
 TEST(FluidScene, BoundaryInletAndProbeErrorsAreNamed) {
   EXPECT_NE(error_of(kGoodScene + "[fluid.boundaries]\nx_low = \"sticky\"\n")
                 .find("'fluid.boundaries.x_low': 'sticky' is not a boundary"),
