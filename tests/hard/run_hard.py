@@ -7,8 +7,9 @@ usage: /usr/bin/python3 tests/hard/run_hard.py OUT_DIR [SCENE ...]   (default: e
   # expect: refused KEY        exit status 2, a message naming 'KEY', nothing written
   # check: NAME[=VALUE] ...    checks of a bounded run:
       finite                   every number in the run's HDF5 output is finite
-      mass                     the fluid's mass (sum of the pressure over the cells, a closed
-                               box) stays within 1e-10 of the first snapshot's, relative
+      mass[=TOL]               the fluid's mass (sum of the pressure over the cells, a closed
+                               box) stays within TOL (default 1e-10) of the first snapshot's,
+                               relative
       speed_below=U            no fluid speed in any snapshot above U (m/s)
       probe_max_below=R        no probe pressure above R times the largest inlet pressure
       all_bonds_break          one failure per bond that was not pre-cracked, and the fluid
@@ -68,7 +69,8 @@ def check_finite(out, scene, _):
     return not bad, f"{len(files)} files" + (f", non-finite in {bad}" if bad else " finite")
 
 
-def check_mass(out, scene, _):
+def check_mass(out, scene, tol):
+    tol = 1e-10 if tol is None else tol
     snaps = fluid_snapshots(out)
     rho, dx, dt = scene["fluid"]["density"], scene["fluid"]["lattice"]["dx"], scene["run"]["dt"]
     sums, n = [], 0
@@ -79,7 +81,8 @@ def check_mass(out, scene, _):
             n = pr.size
     scale = n * rho * (dx / dt) ** 2 / 3.0  # sum of rho_0 c_s^2 over the cells
     drift = max(abs(s - sums[0]) for s in sums) / scale
-    return len(snaps) > 1 and drift <= 1e-10, f"mass drift {drift:.2e} over {len(snaps)} snapshots"
+    return len(snaps) > 1 and drift <= tol, \
+        f"mass drift {drift:.2e} over {len(snaps)} snapshots (bound {tol:g})"
 
 
 def check_speed(out, scene, limit):
