@@ -36,6 +36,8 @@ void check_inside(const SolidScene& s, const Model& m) {
   }
 }
 
+constexpr double kCoincidentCentres = 1e-12;  // m
+
 void check_overlaps(const SolidScene& s, const Model& m) {
   const Bodies& b = m.bodies;
   double rmin = 1e300;
@@ -48,6 +50,9 @@ void check_overlaps(const SolidScene& s, const Model& m) {
   list.build(b);
   std::vector<ContactPoint> points;
   for (const auto& [i, j] : list.pairs()) {
+    // Coincident centres give no contact normal, hence no contact point: refuse them here.
+    if ((b.x[i] - b.x[j]).norm() < kCoincidentCentres)
+      scene_fail(s, m.keys[i], "has the same centre as " + m.keys[j]);
     points.clear();
     pair_contacts(b, w, i, j, points);
     for (const auto& c : points)

@@ -81,6 +81,13 @@ position = [0.065, 0.05, 0.05]
 )";
   const std::string e = error_of(two);
   EXPECT_NE(e.find("key 'solid.spheres[0]': overlaps solid.spheres[1]"), std::string::npos) << e;
+  // At the same centre there is no contact normal: refused all the same.
+  std::string same = two;
+  same.replace(same.rfind("0.065"), 5, "0.05");
+  const std::string c = error_of(same);
+  EXPECT_NE(c.find("key 'solid.spheres[0]': has the same centre as solid.spheres[1]"),
+            std::string::npos)
+      << c;
 }
 
 TEST(DemBadInput, SubstepAboveStabilityEstimate) {
