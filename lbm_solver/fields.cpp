@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "collide_stream.hpp"
+#include "psm_cell.hpp"
 #include "run/h5_series.hpp"
 #include "run/output_names.hpp"
 #include "run/xdmf.hpp"
@@ -23,7 +24,8 @@ void cell_state(const Grid<T>& g, std::size_t cell, const double accel[3], doubl
 }
 
 template <class T>
-FluidFields compute_fields(const Grid<T>& g, const Coverage& cov, const double accel[3],
+FluidFields compute_fields(const Grid<T>& g, const Coverage& cov,
+                           const std::vector<ParticleMotion>& particles, const double accel[3],
                            const scene::LatticeUnits& units, const FieldWindow& w) {
   const auto e = w.extent();
   const std::size_t n = static_cast<std::size_t>(e[0]) * e[1] * e[2];
@@ -39,10 +41,21 @@ FluidFields compute_fields(const Grid<T>& g, const Coverage& cov, const double a
         for (int a = 0; a < 3; ++a) out.velocity[3 * o + a] = units.to_si_velocity(u[a]);
         const std::int32_t s = cov.slot.empty() ? -1 : cov.slot[c];
         if (s >= 0) {
-          double gamma = 0.0;
-          for (std::uint32_t l = cov.begin[s]; l < cov.begin[s + 1]; ++l)
-            gamma += cov.links[l].gamma;
+          double gamma = 0.0, vs[3] = {0.0, 0.0, 0.0};
+          const double centre[3] = {i + 0.5, j + 0.5, k + 0.5};
+          for (std::uint32_t l = cov.begin[s]; l < cov.begin[s + 1]; ++l) {
+            const Link& link = cov.links[l];
+            double v[3];
+            link_solid_velocity(link, particles, centre, v);
+            for (int a = 0; a < 3; ++a) vs[a] += link.gamma * v[a];
+            gamma += link.gamma;
+          }
           out.solid_fraction[o] = std::min(1.0, gamma);
+          // A fully covered cell holds no fluid: the scheme's value there flips between u and
+          // 2 v_s - u every step, so the solids' (gamma-weighted) velocity is written instead.
+          if (gamma >= 1.0)
+            for (int a = 0; a < 3; ++a)
+              out.velocity[3 * o + a] = units.to_si_velocity(vs[a] / gamma);
         }
       }
   return out;
@@ -95,9 +108,11 @@ std::string locate_blowup(const Grid<T>& g, double dx) {
 
 template void cell_state(const Grid<float>&, std::size_t, const double*, double&, double*);
 template void cell_state(const Grid<double>&, std::size_t, const double*, double&, double*);
-template FluidFields compute_fields(const Grid<float>&, const Coverage&, const double*,
+template FluidFields compute_fields(const Grid<float>&, const Coverage&,
+                                    const std::vector<ParticleMotion>&, const double*,
                                     const scene::LatticeUnits&, const FieldWindow&);
-template FluidFields compute_fields(const Grid<double>&, const Coverage&, const double*,
+template FluidFields compute_fields(const Grid<double>&, const Coverage&,
+                                    const std::vector<ParticleMotion>&, const double*,
                                     const scene::LatticeUnits&, const FieldWindow&);
 template std::string locate_blowup(const Grid<float>&, double);
 template std::string locate_blowup(const Grid<double>&, double);

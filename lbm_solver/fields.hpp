@@ -33,8 +33,10 @@ template <class T>
 void cell_state(const Grid<T>& g, std::size_t cell, const double accel[3], double& rho,
                 double u[3]);
 
+// Cells wholly covered by solids get the solids' velocity (gamma-weighted), not the scheme's.
 template <class T>
-FluidFields compute_fields(const Grid<T>& g, const Coverage& cov, const double accel[3],
+FluidFields compute_fields(const Grid<T>& g, const Coverage& cov,
+                           const std::vector<ParticleMotion>& particles, const double accel[3],
                            const scene::LatticeUnits& units, const FieldWindow& window);
 
 // Writes DIR/fluid_NNNNNN.h5 and rewrites DIR/fluid.xdmf.

@@ -46,7 +46,7 @@ class Model final : public FluidModel {
     return r;
   }
   FluidFields fields(const FieldWindow& w) const override {
-    return compute_fields(grid_, cov_, s_.update.accel, s_.units, w);
+    return compute_fields(grid_, cov_, particles_, s_.update.accel, s_.units, w);
   }
   void sample(const double p[3], double& rho, double u[3]) const override {
     rho = 0.0;

@@ -16,6 +16,19 @@ inline double psm_weight(double gamma, double tau) {
   return gamma * (tau - 0.5) / ((1.0 - gamma) + (tau - 0.5));
 }
 
+// Velocity of a link's solid at the cell centre (lattice units): rest for a static solid.
+inline void link_solid_velocity(const Link& link, const std::vector<ParticleMotion>& p,
+                                const double centre[3], double vs[3]) {
+  vs[0] = vs[1] = vs[2] = 0.0;
+  if (link.particle < 0) return;
+  const ParticleMotion& m = p[link.particle];
+  double r[3];
+  for (int a = 0; a < 3; ++a) r[a] = centre[a] - m.x[a];
+  vs[0] = m.v[0] + m.w[1] * r[2] - m.w[2] * r[1];
+  vs[1] = m.v[1] + m.w[2] * r[0] - m.w[0] * r[2];
+  vs[2] = m.v[2] + m.w[0] * r[1] - m.w[1] * r[0];
+}
+
 template <class T, class Load>
 inline void psm_cell(const T* fi, const T* delta, T rho, double tau, const Link* links,
                      std::size_t n_links, const std::vector<ParticleMotion>& p,
@@ -25,14 +38,8 @@ inline void psm_cell(const T* fi, const T* delta, T rho, double tau, const Link*
   const double b_total = psm_weight(std::min(1.0, gamma_sum), tau);
   for (int q = 0; q < kQ; ++q) out[q] = fi[q] + static_cast<T>(1.0 - b_total) * delta[q];
   for (std::size_t l = 0; l < n_links; ++l) {
-    double vs[3] = {0.0, 0.0, 0.0}, r[3] = {0.0, 0.0, 0.0};
-    if (links[l].particle >= 0) {
-      const ParticleMotion& m = p[links[l].particle];
-      for (int a = 0; a < 3; ++a) r[a] = centre[a] - m.x[a];
-      vs[0] = m.v[0] + m.w[1] * r[2] - m.w[2] * r[1];
-      vs[1] = m.v[1] + m.w[2] * r[0] - m.w[0] * r[2];
-      vs[2] = m.v[2] + m.w[0] * r[1] - m.w[1] * r[0];
-    }
+    double vs[3];
+    link_solid_velocity(links[l], p, centre, vs);
     const double b = b_total * links[l].gamma / gamma_sum;
     double feq_s[kQ];
     for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, vs[0], vs[1], vs[2]);
@@ -46,6 +53,9 @@ inline void psm_cell(const T* fi, const T* delta, T rho, double tau, const Link*
         for (int a = 0; a < 3; ++a) mom[a] += omega_s * kE[q][a];
     }
     if (!moving) continue;
+    const ParticleMotion& m = p[links[l].particle];
+    double r[3];
+    for (int a = 0; a < 3; ++a) r[a] = centre[a] - m.x[a];
     Load& L = loads[l];
     for (int a = 0; a < 3; ++a) L.force[a] = -mom[a];
     L.torque[0] = r[1] * L.force[2] - r[2] * L.force[1];
