@@ -105,6 +105,45 @@ TEST(Psm, ClosedBoxWithSpinningSphereConservesMassToRoundOffOver10000Steps) {
   EXPECT_NEAR(g.mass(), m0, 1e-11 * m0);
 }
 
+// The field output: a cell wholly inside a moving sphere reports the sphere's velocity there
+// (v + w x r), not the scheme's value, which flips between u and 2 v_s - u every step.
+TEST(Psm, FullyCoveredCellsExportTheSolidVelocity) {
+  Grid<double> g(12, 12, 12);
+  const Boundaries walls(g, BoundarySetup{});
+  std::vector<ParticleMotion> p{
+      ParticleMotion{{6.0, 6.0, 6.0}, {0.01, -0.005, 0.002}, {0.001, 0.0, 0.002}, 3.5}};
+  Coverage cov;
+  cover_spheres(g, p, 2, cov);
+  std::vector<LinkLoad> links;
+  for (int n = 0; n < 5; ++n) ASSERT_TRUE(step(g, walls, 0.7, cov, p, links).healthy);
+  const porefrac::scene::LatticeUnits units{1e-3, 1e-4, 1000.0};  // 10 m/s per lattice unit
+  FieldWindow w;
+  w.hi = {12, 12, 12};
+  const double accel[3] = {0.0, 0.0, 0.0};
+  const FluidFields f = compute_fields(g, cov, p, accel, units, w);
+  int covered = 0, partial = 0;
+  for (int k = 0; k < 12; ++k)
+    for (int j = 0; j < 12; ++j)
+      for (int i = 0; i < 12; ++i) {
+        const std::size_t o = (static_cast<std::size_t>(k) * 12 + j) * 12 + i;
+        const double r[3] = {i + 0.5 - 6.0, j + 0.5 - 6.0, k + 0.5 - 6.0};
+        const double* v = p[0].v;
+        const double* om = p[0].w;
+        const double vs[3] = {v[0] + om[1] * r[2] - om[2] * r[1],
+                              v[1] + om[2] * r[0] - om[0] * r[2],
+                              v[2] + om[0] * r[1] - om[1] * r[0]};
+        if (f.solid_fraction[o] >= 1.0) {
+          ++covered;
+          for (int a = 0; a < 3; ++a)
+            EXPECT_NEAR(f.velocity[3 * o + a], 10.0 * vs[a], 1e-12) << i << " " << j << " " << k;
+        } else if (f.solid_fraction[o] > 0.0) {
+          ++partial;
+        }
+      }
+  EXPECT_GT(covered, 50);  // ~ (4/3) pi (3.5 - 0.87)^3 cells are wholly inside
+  EXPECT_GT(partial, 50);
+}
+
 TEST(Psm, BlowUpIsReported) {
   Grid<double> g(6, 6, 6);
   const Boundaries walls(g, BoundarySetup{});
