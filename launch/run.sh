@@ -102,9 +102,14 @@ fi
 if [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   [ -f "$out/summary.json" ] || [ -f "$out/coupler.log" ] ||
     { echo "error: --out $out is not empty and holds no previous porefrac run" >&2; exit 2; }
-  rm -f "$out"/*.h5 "$out"/*.xdmf "$out"/*.log "$out"/*.pid "$out"/summary.json "$out"/*.part \
-    "$out"/*.png "$out"/messages.lcmlog "$out"/fracture.json
-  rm -rf "$out/plots"
+  # Only what a run writes goes: files a user put there stay.
+  rm -f "$out"/fluid_[0-9]*.h5 "$out"/{particles,probes,failures,sample}.h5 \
+    "$out"/{fluid,particles}.xdmf "$out"/{coupler,solid,fluid,plot,logger}.log "$out"/*.pid \
+    "$out"/*.part "$out"/summary.json "$out"/particles.png "$out"/messages.lcmlog \
+    "$out"/fracture.json "$out"/fracture_analysis.{json,csv}
+  rm -f "$out"/plots/{probe_pressure,failures_vs_time,thresholds,fracture_tree}.png \
+    "$out"/plots/fracture_[0-9]*.png
+  rmdir "$out/plots" 2>/dev/null
 fi
 mkdir -p "$out" || exit 1
 
