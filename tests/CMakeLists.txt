@@ -65,3 +65,8 @@ add_test(NAME hard_cases COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ha
                                  ${PROJECT_BINARY_DIR}/test_runs/hard)
 set_tests_properties(hard_cases PROPERTIES LABELS integration TIMEOUT 600
                      ENVIRONMENT PF_BUILD=${PROJECT_BINARY_DIR})
+# A rerun into an earlier run's folder keeps the user's files.
+add_test(NAME rerun_keeps_user_files
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/rerun_keeps_user_files.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test_runs/rerun_keeps_user_files)
+set_tests_properties(rerun_keeps_user_files PROPERTIES LABELS integration TIMEOUT 120)
