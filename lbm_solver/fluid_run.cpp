@@ -17,6 +17,8 @@
 namespace porefrac::lbm {
 namespace {
 
+constexpr double kShortRampSteps = 50.0;  // a pressure ramp shorter than this is warned about
+
 using transport::channel::kKinematics;
 
 porefrac::hydro_t make_hydro(std::int64_t run_id, std::int64_t step, const std::vector<int>& ids,
@@ -62,6 +64,12 @@ void print_setup(const FluidScene& scene, const ModelSetup& s, double particle_s
               << (f.pressure_ramp > 0.0 ? ", ramped over " + std::to_string(f.pressure_ramp) + " s"
                                         : std::string())
               << "\n";
+  // Measured on the reduced sample at 300 kPa (tests/scenes/hard/): the hole overshoots by
+  // 1.34 x for a step, 1.48 x for a 10-step ramp, 1.15 x for a 94-step one.
+  const double ramp_steps = f.pressure_ramp / scene.run.dt;
+  if (p.delta_p > 0.0 && f.pressure_ramp > 0.0 && ramp_steps < kShortRampSteps)
+    std::cout << "fluid: warning: fluid.pressure_ramp spans " << ramp_steps
+              << " steps; ~100 are advised (a 10-step ramp overshot more than a step)\n";
 }
 
 // The matrix permeability is estimated as that of an isotropic network of straight channels:
