@@ -314,8 +314,8 @@ def report(study_dir):
             w.writerow(["" if r[k] is None else r[k] for k in COLUMNS])
     failed = [r["name"] for r in rows if r["status"] != "ok"]
     doc = {"runs": [{k: r[k] for k in COLUMNS} for r in rows], "cells": cells,
-           "appendix_b": appb, "resolution": res, "trends": verdict, "verdict": lines, "failed_runs": failed,
-           "wall_time": wt}
+           "appendix_b": appb, "resolution": res, "trends": verdict, "verdict": lines,
+           "failed_runs": failed, "wall_time": wt}
     with open(os.path.join(study_dir, "study.json"), "w") as f:
         json.dump(doc, f, indent=2)
         f.write("\n")
