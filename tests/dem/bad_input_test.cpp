@@ -1,5 +1,6 @@
 // Scenes the solid must refuse (exit 2): each error names the file and the key.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -21,7 +22,9 @@ size = [0.1, 0.1, 0.1]
 
 // Loads the scene and builds the model; returns the error text ("" when accepted).
 std::string error_of(const std::string& solid) {
-  const std::string file = testing::TempDir() + "dem_bad_input.toml";
+  // One file per process: ctest runs these tests in parallel processes.
+  const std::string file =
+      testing::TempDir() + "dem_bad_input_" + std::to_string(getpid()) + ".toml";
   std::ofstream(file) << kBase << solid;
   try {
     const auto scene = dem::load_solid_scene(file, "porefrac_dem");

@@ -1,6 +1,7 @@
 // The sample generator (dem_solver/sample/): the seed's rock sample (Chen & Wang 2017, §3.1,
 // figs. 4, 6, B1) meshed, eroded into grains and written to sample.h5.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <string>
@@ -229,7 +230,8 @@ TEST(SampleFile, WritesAndReadsBack) {
   for (std::size_t i = 0; i < particle.size(); ++i) particle[i] = static_cast<int>(i);
   dem::SampleBondInfo b{std::vector<int>(m.edges.size(), -1),
                         std::vector<double>(m.edges.size(), std::nan(""))};
-  const std::string path = testing::TempDir() + "sample_test.h5";
+  const std::string path =
+      testing::TempDir() + "sample_test_" + std::to_string(getpid()) + ".h5";  // one per process
   dem::write_sample_file(path, g, m, grains, 2e-4, particle, b);
   std::vector<hsize_t> dims;
   const auto xy = io::read_doubles(path, "vertices", &dims);
