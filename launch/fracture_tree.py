@@ -21,8 +21,6 @@ import math
 
 import networkx as nx
 
-VIRTUAL = "virtual"  # edge attribute: a zero-length edge the construction added
-
 
 def tree_from_graph(g, base):
     """(DiGraph directed away from base over base's component, cycles_cut)."""
@@ -64,11 +62,11 @@ def branch_tree(t, base):
 
     def follow(start, first):
         """End vertex and length of the chain from start through first."""
-        length, prev, cur = t.edges[start, first]["length"], start, first
+        length, cur = t.edges[start, first]["length"], first
         while t.out_degree(cur) == 1:
             (nxt,) = t.successors(cur)
             length += t.edges[cur, nxt]["length"]
-            prev, cur = cur, nxt
+            cur = nxt
         return cur, length
 
     stack = [base]
