@@ -41,21 +41,23 @@ FluidFields compute_fields(const Grid<T>& g, const Coverage& cov,
         for (int a = 0; a < 3; ++a) out.velocity[3 * o + a] = units.to_si_velocity(u[a]);
         const std::int32_t s = cov.slot.empty() ? -1 : cov.slot[c];
         if (s >= 0) {
-          double gamma = 0.0, vs[3] = {0.0, 0.0, 0.0};
-          const double centre[3] = {i + 0.5, j + 0.5, k + 0.5};
-          for (std::uint32_t l = cov.begin[s]; l < cov.begin[s + 1]; ++l) {
-            const Link& link = cov.links[l];
-            double v[3];
-            link_solid_velocity(link, particles, centre, v);
-            for (int a = 0; a < 3; ++a) vs[a] += link.gamma * v[a];
-            gamma += link.gamma;
-          }
+          double gamma = 0.0;
+          for (std::uint32_t l = cov.begin[s]; l < cov.begin[s + 1]; ++l)
+            gamma += cov.links[l].gamma;
           out.solid_fraction[o] = std::min(1.0, gamma);
           // A fully covered cell holds no fluid: the scheme's value there flips between u and
           // 2 v_s - u every step, so the solids' (gamma-weighted) velocity is written instead.
-          if (gamma >= 1.0)
+          if (gamma >= 1.0) {
+            const double centre[3] = {i + 0.5, j + 0.5, k + 0.5};
+            double vs[3] = {0.0, 0.0, 0.0};
+            for (std::uint32_t l = cov.begin[s]; l < cov.begin[s + 1]; ++l) {
+              double v[3];
+              link_solid_velocity(cov.links[l], particles, centre, v);
+              for (int a = 0; a < 3; ++a) vs[a] += cov.links[l].gamma * v[a];
+            }
             for (int a = 0; a < 3; ++a)
               out.velocity[3 * o + a] = units.to_si_velocity(vs[a] / gamma);
+          }
         }
       }
   return out;

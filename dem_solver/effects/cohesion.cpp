@@ -102,15 +102,6 @@ void CohesionEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
         mat_.normal_modulus * a * s.eps_n * s.n + mat_.tangential_modulus * a * s.eps_t * s.t;
   }
   for (long k = 0; k < n; ++k) {
-    if (!bonds_.intact[k] || breaks_[k]) continue;
-    const double ratio = (state_[k].eps_n + state_[k].eps_t) / bonds_.threshold[k];
-    if (ratio > peak_ratio_) {
-      peak_ratio_ = ratio;
-      peak_bond_ = bonds_.id[k];
-      peak_time_ = step.time;
-    }
-  }
-  for (long k = 0; k < n; ++k) {
     if (breaks_[k]) {
       const BondState& s = state_[k];
       bonds_.intact[k] = 0;
@@ -121,6 +112,11 @@ void CohesionEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
     if (!bonds_.intact[k]) continue;
     const int i = bonds_.a[k], j = bonds_.b[k];
     const BondState& s = state_[k];
+    if (const double ratio = (s.eps_n + s.eps_t) / bonds_.threshold[k]; ratio > peak_ratio_) {
+      peak_ratio_ = ratio;
+      peak_bond_ = bonds_.id[k];
+      peak_time_ = step.time;
+    }
     loads.force[i] += force_[k];
     loads.force[j] -= force_[k];
     loads.torque[i] += (s.end_a - b.x[i]).cross(force_[k]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "boundary/registry.hpp"
 #include "run/faces.hpp"
@@ -23,21 +24,23 @@ double condition_speed(const FaceCondition& c) {
 // Velocity faces and inlets set the fluid's speed themselves: one above the Mach bound is
 // refused naming its key (an impulsive inlet also sends pressure waves faster than that).
 void check_inlet_mach(const FluidScene& s) {
-  const double limit = s.fluid.max_mach * scene::kLatticeSoundSpeed;
+  struct Source {
+    std::string key, what;
+    const FaceCondition* condition;
+  };
+  std::vector<Source> sources;
   for (int f = 0; f < scene::kFaces; ++f)
-    if (condition_speed(s.fluid.faces[f]) > limit)
-      s.fail(std::string("fluid.boundaries.") + scene::kFaceNames[f],
-             "velocity gives lattice Mach " +
-                 std::to_string(condition_speed(s.fluid.faces[f]) / scene::kLatticeSoundSpeed) +
-                 " above fluid.lattice.max_mach = " + std::to_string(s.fluid.max_mach) +
-                 "; lower it or run.dt, or raise dx");
+    sources.push_back(
+        {std::string("fluid.boundaries.") + scene::kFaceNames[f], "velocity", &s.fluid.faces[f]});
   for (const InletSpec& in : s.fluid.inlets)
-    if (condition_speed(in.condition) > limit)
-      s.fail("fluid.inlets",
-             "a velocity inlet gives lattice Mach " +
-                 std::to_string(condition_speed(in.condition) / scene::kLatticeSoundSpeed) +
-                 " above fluid.lattice.max_mach = " + std::to_string(s.fluid.max_mach) +
-                 "; lower it or run.dt, or raise dx");
+    sources.push_back({"fluid.inlets", "a velocity inlet", &in.condition});
+  for (const Source& src : sources) {
+    const double mach = condition_speed(*src.condition) / scene::kLatticeSoundSpeed;
+    if (mach > s.fluid.max_mach)
+      s.fail(src.key, src.what + " gives lattice Mach " + std::to_string(mach) +
+                          " above fluid.lattice.max_mach = " + std::to_string(s.fluid.max_mach) +
+                          "; lower it or run.dt, or raise dx");
+  }
 }
 
 }  // namespace
