@@ -32,14 +32,12 @@ i.e. dichotomous, cascade, so several cracks radiating from the hole lower q_m),
 isolated_cracks, fracture_length {total, main, isolated} (m), failures {total, tensile, shear,
 shear_fraction}, first_break_time, breakthrough_time (s, null if none), until.
 """
-import argparse
 import csv
 import io
 import json
 import math
 import os
 import sys
-import tempfile
 
 import networkx as nx
 import numpy as np
@@ -114,8 +112,7 @@ def analyse(sample, failures, until=math.inf, outlet="x_high"):
     """(result dict, parts: graph, tree (mesh-level), branch_tree (subdivided), root, base)."""
     f = failures_until(failures, until)
     g, base = fracture_graph(sample, f)
-    res, tree, st, root = ft.analyse(g, base) if base is not None else (
-        ft.analyse(nx.Graph(), None)[0], nx.DiGraph(), nx.DiGraph(), None)
+    res, tree, st, root = ft.analyse(g, base)  # no base: nothing is in its component
     main = nx.node_connected_component(g, base) if base in g else set()
     others = [c for c in nx.connected_components(g) if base not in c]
     total = int(f["mode"].size)
@@ -151,22 +148,8 @@ def csv_row(res):
     return buf.getvalue()
 
 
-def write_atomic(path, text):
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".",
-                               dir=os.path.dirname(path) or ".")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter,
-                                epilog=__doc__.split("\n", 2)[2])
+    p = fs.doc_parser(__doc__)
     p.add_argument("out", metavar="OUT", help="run directory")
     p.add_argument("--until", type=float, default=math.inf)
     p.add_argument("--outlet", choices=fs.OUTLETS, default="x_high")
@@ -180,8 +163,8 @@ def main(argv=None):
         return 2
     res, parts = analyse(sample, failures, args.until, args.outlet)
     text = json.dumps(res, indent=2) + "\n"
-    write_atomic(os.path.join(args.out, "fracture_analysis.json"), text)
-    write_atomic(os.path.join(args.out, "fracture_analysis.csv"), csv_row(res))
+    fs.write_atomic(os.path.join(args.out, "fracture_analysis.json"), text)
+    fs.write_atomic(os.path.join(args.out, "fracture_analysis.csv"), csv_row(res))
     if not args.no_plot:
         import plot_fracture_tree  # matplotlib only when drawing
         plot_fracture_tree.draw(args.out, sample, failures_until(failures, args.until), parts,

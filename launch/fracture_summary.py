@@ -275,22 +275,32 @@ def update_summary(out_dir, fracture):
         if not isinstance(doc, dict):
             _fail(path, "malformed: not a JSON object")
     doc["fracture"] = fracture
-    fd, tmp = tempfile.mkstemp(prefix=".summary.", suffix=".part", dir=out_dir)
+    write_atomic(path, json.dumps(doc, indent=2) + "\n")
+    return path
+
+
+def write_atomic(path, text):
+    """Writes text to a temporary file beside path, then renames it into place."""
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".part",
+                               dir=os.path.dirname(path) or ".")
     try:
         with os.fdopen(fd, "w") as f:
-            json.dump(doc, f, indent=2)
-            f.write("\n")
+            f.write(text)
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)
         raise
-    return path
+
+
+def doc_parser(doc):
+    """An argument parser whose description and epilog are a tool's module docstring."""
+    return argparse.ArgumentParser(description=doc.split("\n")[0],
+                                   formatter_class=argparse.RawDescriptionHelpFormatter,
+                                   epilog=doc.split("\n", 2)[2])
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter,
-                                epilog=__doc__.split("\n", 2)[2])
+    p = doc_parser(__doc__)
     p.add_argument("out", metavar="OUT", help="run directory")
     p.add_argument("--outlet", choices=OUTLETS, default="x_high")
     p.add_argument("--update-summary", action="store_true")

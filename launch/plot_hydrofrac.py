@@ -29,7 +29,6 @@ usage: /usr/bin/python3 launch/plot_hydrofrac.py OUT [--times T ...] [--compare 
 A vertical dotted line marks the breakthrough time (launch/fracture_summary.py) where known.
 A missing input skips its figure with a one-line note; the files written are printed.
 """
-import argparse
 import math
 import os
 import sys
@@ -448,9 +447,7 @@ def plot_fractures(out_dir, plots, sample, failures, times):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter,
-                                epilog=__doc__.split("\n", 2)[2])
+    p = fs.doc_parser(__doc__)
     p.add_argument("out", metavar="OUT", help="run directory")
     p.add_argument("--times", type=float, nargs="+", metavar="T", help="fracture plot times, s")
     p.add_argument("--compare", metavar="OTHER_OUT", help="second run for probe_pressure.png")

@@ -184,18 +184,18 @@ def trends(rows, cells, appb):
     if len(hs) < 2:
         return ["trends: need two h_s values in the main runs"], {}
     lo, hi = hs[0], hs[-1]
-    comp = _compare(cells, "q_m", hi, lo, True)
-    doc["qm_lower_for_higher_hs"] = [{"pressure_pa": p, "holds": h} for p, _, _, h in comp]
-    lines.append(f"(1) q_m(h_s {hi:g}) < q_m(h_s {lo:g}) at every dp: {_overall(comp)}")
-    for p, a, b, h in comp:
-        lines.append(f"    {p / 1e3:g} kPa: {_fmt(a) if a else 'n/a'} vs {_fmt(b) if b else 'n/a'}"
-                     f" -> {'holds' if h else 'undetermined' if h is None else 'does not hold'}")
-    comp = _compare(cells, "shear_fraction", hi, lo, False)
-    doc["shear_higher_for_higher_hs"] = [{"pressure_pa": p, "holds": h} for p, _, _, h in comp]
-    lines.append(f"(2) shear fraction higher for h_s {hi:g}: {_overall(comp)}")
-    for p, a, b, h in comp:
-        lines.append(f"    {p / 1e3:g} kPa: {_fmt(a, 100, ' %') if a else 'n/a'} vs "
-                     f"{_fmt(b, 100, ' %') if b else 'n/a'}")
+    checks = (("q_m", True, "qm_lower_for_higher_hs", (1.0, ""),
+               f"(1) q_m(h_s {hi:g}) < q_m(h_s {lo:g}) at every dp"),
+              ("shear_fraction", False, "shear_higher_for_higher_hs", (100, " %"),
+               f"(2) shear fraction higher for h_s {hi:g}"))
+    for key, hi_lower, name, unit, title in checks:
+        comp = _compare(cells, key, hi, lo, hi_lower)
+        doc[name] = [{"pressure_pa": p, "holds": h} for p, _, _, h in comp]
+        lines.append(f"{title}: {_overall(comp)}")
+        for p, a, b, h in comp:
+            verdict = "holds" if h else "undetermined" if h is None else "does not hold"
+            lines.append(f"    {p / 1e3:g} kPa: {_fmt(a, *unit) if a else 'n/a'} vs "
+                         f"{_fmt(b, *unit) if b else 'n/a'} -> {verdict}")
     doc["shear_slope_percent_per_100kpa"] = {}
     for h in (hi, lo):
         s, n = slope(rows, h)
