@@ -16,13 +16,9 @@ namespace {
 // Plane Poiseuille between no-slip walls at y = 0 and y = H (half-way bounce-back), driven by
 // a body force; periodic in x and z. Returns the relative L2 error of the profile.
 double poiseuille_error(int h, Collision c, bool single = false, double tau = 0.8) {
-  ModelSetup s = lattice_setup(4, h, 4, tau);
-  s.update.collision = c;
-  s.single_precision = single;
-  periodic(s, 0);
-  periodic(s, 2);
   const double nu = (tau - 0.5) / 3.0, umax = 0.02;
-  s.update.accel[0] = 8.0 * nu * umax / (h * h);
+  ModelSetup s = driven_channel(4, h, 4, tau, c, umax, h);
+  s.single_precision = single;
   auto m = make_model(s);
   const FluidFields f = run_to_steady(*m, s, 200000, single ? 1e-6 : 1e-11);
   double num = 0.0, den = 0.0;

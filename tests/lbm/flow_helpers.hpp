@@ -20,6 +20,19 @@ inline void periodic(ModelSetup& s, int axis) {
   s.boundaries.faces[2 * axis + 1] = Periodic{};
 }
 
+// Periodic in x and z, driven along x by the body force that gives plane Poiseuille flow of
+// peak speed umax across a width w (lattice units).
+inline ModelSetup driven_channel(int nx, int ny, int nz, double tau, Collision c, double umax,
+                                 double w) {
+  ModelSetup s = lattice_setup(nx, ny, nz, tau);
+  s.update.collision = c;
+  periodic(s, 0);
+  periodic(s, 2);
+  const double nu = (tau - 0.5) / 3.0;
+  s.update.accel[0] = 8.0 * nu * umax / (w * w);
+  return s;
+}
+
 // An axis-aligned box core centred on the body origin, faces counter-clockwise seen from outside.
 inline ConvexPolyhedron box_core(double hx, double hy, double hz) {
   return ConvexPolyhedron(

@@ -33,13 +33,9 @@ struct ChannelFlow {
 ChannelFlow channel_flow(Collision c, double tau, double y0, double w, int depth = 2) {
   const int nx = 2, nz = 1;
   const int ny = static_cast<int>(std::ceil(y0 + w)) + 2;
-  ModelSetup s = lattice_setup(nx, ny, nz, tau);
-  s.update.collision = c;
-  s.sampling_depth = depth;
-  periodic(s, 0);
-  periodic(s, 2);
   const double nu = (tau - 0.5) / 3.0, umax = 0.01;
-  s.update.accel[0] = 8.0 * nu * umax / (w * w);
+  ModelSetup s = driven_channel(nx, ny, nz, tau, c, umax, w);
+  s.sampling_depth = depth;
   const double big = 20.0;  // half extent of the grains, far beyond the lattice
   const ConvexPolyhedron core = box_core(big, big, big);
   std::vector<ParticleMotion> grains{
