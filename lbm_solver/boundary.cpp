@@ -49,19 +49,28 @@ Boundaries::Boundaries(const Grid<T>& g, const BoundarySetup& setup) {
       }
 }
 
+// Links are independent (see boundary/condition.hpp), so threads share them; below kSerial
+// links the threads would cost more than they save.
 template <class T>
 void Boundaries::apply(Grid<T>& g, double ramp) const {
+  constexpr std::size_t kSerial = 4096;
   registry::for_each<Conditions>([&]<class C, std::size_t I>() {
-    if constexpr (requires { C::ramped(0.0, 0.0); }) {
-      if (ramp < 1.0) {
-        for (GhostLink l : links_[I]) {
+    const std::vector<GhostLink>& links = links_[I];
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(links.size());
+    bool ramps = false;
+    if constexpr (requires { C::ramped(0.0, 0.0); }) ramps = ramp < 1.0;
+#pragma omp parallel for schedule(static) if (links.size() > kSerial)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if constexpr (requires { C::ramped(0.0, 0.0); }) {
+        if (ramps) {
+          GhostLink l = links[i];
           l.value = C::ramped(l.value, ramp);
           C::apply(g, l);
+          continue;
         }
-        return;
       }
+      C::apply(g, links[i]);
     }
-    for (const GhostLink& l : links_[I]) C::apply(g, l);
   });
 }
 

@@ -22,25 +22,25 @@ struct Kernel {
   T accel[3];
 };
 
-// A row of cells with no solid: branch-free, vectorised along x.
+// Cells x0 <= x < x1 of a row with no solid: branch-free, vectorised along x.
 template <class T, class Op, bool Forced>
-bool fluid_row(Grid<T>& g, std::size_t c0, const Kernel<T, Op>& r) {
+bool fluid_cells(Grid<T>& g, std::size_t c0, int x0, int x1, const Kernel<T, Op>& r) {
   const T* __restrict src[kQ];
   T* __restrict dst[kQ];
-  for (int q = 0; q < kQ; ++q) {
+  PF_UNROLL for (int q = 0; q < kQ; ++q) {
     src[q] = g.f.data() + q * g.cells + c0 - g.offset[q];
     dst[q] = g.next.data() + q * g.cells + c0;
   }
   int ok = 1;
 #pragma omp simd reduction(& : ok)
-  for (int x = 0; x < g.nx; ++x) {
+  for (int x = x0; x < x1; ++x) {
     T fi[kQ], delta[kQ], rho, m[3], u[3];
-    for (int q = 0; q < kQ; ++q) fi[q] = src[q][x];
+    PF_UNROLL for (int q = 0; q < kQ; ++q) fi[q] = src[q][x];
     moments(fi, rho, m);
     fluid_velocity<T, Forced>(rho, m, r.accel, u);
     ok &= in_band(rho, u);
     Op::template delta<T, Forced>(fi, rho, u, r.accel, r.rates, delta);
-    for (int q = 0; q < kQ; ++q) dst[q][x] = fi[q] + delta[q];
+    PF_UNROLL for (int q = 0; q < kQ; ++q) dst[q][x] = fi[q] + delta[q];
   }
   return ok != 0;
 }
@@ -53,7 +53,7 @@ bool mixed_row(Grid<T>& g, int j, int k, const Kernel<T, Op>& r, double tau, con
   std::size_t c = g.index(0, j, k);
   for (int i = 0; i < g.nx; ++i, ++c) {
     T fi[kQ], delta[kQ], rho, m[3], u[3];
-    for (int q = 0; q < kQ; ++q) fi[q] = g.f[q * g.cells + c - g.offset[q]];
+    PF_UNROLL for (int q = 0; q < kQ; ++q) fi[q] = g.f[q * g.cells + c - g.offset[q]];
     moments(fi, rho, m);
     fluid_velocity<T, Forced>(rho, m, r.accel, u);
     ok = ok && in_band(rho, u);
@@ -61,89 +61,75 @@ bool mixed_row(Grid<T>& g, int j, int k, const Kernel<T, Op>& r, double tau, con
     const std::int32_t s = cov.slot[c];
     T out[kQ];
     if (s < 0) {
-      for (int q = 0; q < kQ; ++q) out[q] = fi[q] + delta[q];
+      PF_UNROLL for (int q = 0; q < kQ; ++q) out[q] = fi[q] + delta[q];
     } else {
       const double centre[3] = {i + 0.5, j + 0.5, k + 0.5};
       const std::uint32_t b = cov.begin[s];
       psm_cell(fi, delta, rho, tau, &cov.links[b], cov.begin[s + 1] - b, p, centre, &loads[b], out);
     }
-    for (int q = 0; q < kQ; ++q) g.next[q * g.cells + c] = out[q];
+    PF_UNROLL for (int q = 0; q < kQ; ++q) g.next[q * g.cells + c] = out[q];
   }
   return ok;
 }
 
-// fluid_row on V::kWidth cells at a time (needs nx >= the width): the same expressions on
-// vectors, so the same bits. Stores into the cache-line aligned part of the row bypass the
-// caches (no read for ownership of next: 240 B per double update instead of 360); the first
-// and last vector of the row are stored normally and may overlap their neighbours, which
-// writes the same values twice.
+// fluid_cells on V::kWidth cells at a time: the same expressions on vectors, so the same bits.
+// Rows start on a cache line (see Grid), so every whole vector is stored bypassing the caches
+// (no read for ownership of next: 240 B per double update instead of 360); the last
+// nx mod W cells go through fluid_cells, into a cache line no streamed store touches (a line
+// written both ways is flushed and re-read, which costs more than the streaming saves).
 template <class V, class T, class Op, bool Forced>
 [[gnu::always_inline]] inline bool simd_row(Grid<T>& g, std::size_t c0, const Op& op, double tau,
-                                            const T accel_s[3]) {
+                                            const Kernel<T, Op>& r) {
   constexpr int W = V::kWidth;
   const typename Op::template Rates<V> rates = op.template rates<V>(tau);
-  const V accel[3] = {V(accel_s[0]), V(accel_s[1]), V(accel_s[2])};
+  const V accel[3] = {V(r.accel[0]), V(r.accel[1]), V(r.accel[2])};
   const T* src[kQ];
   T* dst[kQ];
-  for (int q = 0; q < kQ; ++q) {
+  PF_UNROLL for (int q = 0; q < kQ; ++q) {
     src[q] = g.f.data() + q * g.cells + c0 - g.offset[q];
     dst[q] = g.next.data() + q * g.cells + c0;
   }
   constexpr unsigned kAll = (1u << W) - 1;
   unsigned ok = kAll;
-  auto cells = [&](int x, bool streamed) __attribute__((always_inline)) {
+  const int whole = g.nx / W * W;
+  for (int x = 0; x < whole; x += W) {
     V fi[kQ], delta[kQ], rho, m[3], u[3];
-    for (int q = 0; q < kQ; ++q) fi[q] = V::load(src[q] + x);
+    PF_UNROLL for (int q = 0; q < kQ; ++q) fi[q] = V::load(src[q] + x);
     moments(fi, rho, m);
     fluid_velocity<V, Forced>(rho, m, accel, u);
     const V uu = dot(u, u);
     ok &= in_range(rho, T(kMinDensity), T(kMaxDensity), uu, T(kMaxSpeed * kMaxSpeed));
     Op::template delta<V, Forced>(fi, rho, u, accel, rates, delta);
-    for (int q = 0; q < kQ; ++q) {
-      const V out = fi[q] + delta[q];
-      if (streamed)
-        stream(dst[q] + x, out);
-      else
-        out.store(dst[q] + x);
-    }
-  };
-  const int nx = g.nx;
-  const int first = static_cast<int>((W - c0 % W) % W);  // first cell on a vector boundary
-  if (first > 0) cells(0, false);
-  int x = first;
-  for (; x + W <= nx; x += W) cells(x, true);
-  if (x < nx) cells(nx - W, false);
+    PF_UNROLL for (int q = 0; q < kQ; ++q) stream(dst[q] + x, fi[q] + delta[q]);
+  }
   __builtin_ia32_sfence();  // the streamed stores are visible before the step ends
-  return ok == kAll;
+  const bool tail_ok = fluid_cells<T, Op, Forced>(g, c0, whole, g.nx, r);
+  return ok == kAll && tail_ok;
 }
 
 // The vector rows, one per instruction set; chosen at run time (see row_kind).
 template <class T, class Op, bool Forced>
 [[gnu::target("avx512f,avx512dq"), gnu::flatten]] bool fluid_row_avx512(Grid<T>& g, std::size_t c0,
                                                                         const Op& op, double tau,
-                                                                        const T accel[3]) {
-  return simd_row<Simd<T, 64 / sizeof(T)>, T, Op, Forced>(g, c0, op, tau, accel);
+                                                                        const Kernel<T, Op>& r) {
+  return simd_row<Simd<T, 64 / sizeof(T)>, T, Op, Forced>(g, c0, op, tau, r);
 }
 template <class T, class Op, bool Forced>
 [[gnu::target("avx2"), gnu::flatten]] bool fluid_row_avx2(Grid<T>& g, std::size_t c0, const Op& op,
-                                                          double tau, const T accel[3]) {
-  return simd_row<Simd<T, 32 / sizeof(T)>, T, Op, Forced>(g, c0, op, tau, accel);
+                                                          double tau, const Kernel<T, Op>& r) {
+  return simd_row<Simd<T, 32 / sizeof(T)>, T, Op, Forced>(g, c0, op, tau, r);
 }
 
 // 2: AVX-512 (F and DQ), 1: AVX2 (neither enables FMA, which would change the rounding), 0: the
-// compiler's vectorisation of fluid_row. The vector rows need a row at least as wide as a
-// vector.
+// compiler's vectorisation of fluid_cells.
 std::atomic<bool> vector_rows{true};
 
-template <class T>
-int row_kind(const Grid<T>& g) {
+int row_kind() {
   if (!vector_rows.load(std::memory_order_relaxed)) return 0;
   static const int isa = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") ? 2
                          : __builtin_cpu_supports("avx2")                                        ? 1
                                                           : 0;
-  if (isa == 2 && g.nx >= static_cast<int>(64 / sizeof(T))) return 2;
-  if (isa >= 1 && g.nx >= static_cast<int>(32 / sizeof(T))) return 1;
-  return 0;
+  return isa;
 }
 
 template <class T, class Op, bool Forced>
@@ -151,7 +137,7 @@ bool update(Grid<T>& g, const Kernel<T, Op>& r, const Op& op, double tau, const 
             const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads) {
   bool healthy = true;
   const bool any_solid = !cov.links.empty();
-  const int kind = row_kind(g);
+  const int kind = row_kind();
 #pragma omp parallel for collapse(2) schedule(static) reduction(&& : healthy)
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j) {
@@ -159,11 +145,11 @@ bool update(Grid<T>& g, const Kernel<T, Op>& r, const Op& op, double tau, const 
       if (any_solid && cov.row_has_solid[j + g.ny * k])
         ok = mixed_row<T, Op, Forced>(g, j, k, r, tau, cov, p, loads);
       else if (kind == 2)
-        ok = fluid_row_avx512<T, Op, Forced>(g, g.index(0, j, k), op, tau, r.accel);
+        ok = fluid_row_avx512<T, Op, Forced>(g, g.index(0, j, k), op, tau, r);
       else if (kind == 1)
-        ok = fluid_row_avx2<T, Op, Forced>(g, g.index(0, j, k), op, tau, r.accel);
+        ok = fluid_row_avx2<T, Op, Forced>(g, g.index(0, j, k), op, tau, r);
       else
-        ok = fluid_row<T, Op, Forced>(g, g.index(0, j, k), r);
+        ok = fluid_cells<T, Op, Forced>(g, g.index(0, j, k), 0, g.nx, r);
       healthy = healthy && ok;
     }
   g.swap();

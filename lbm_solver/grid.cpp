@@ -1,21 +1,15 @@
 #include "grid.hpp"
 
 namespace porefrac::lbm {
-namespace {
-template <class T>
-constexpr std::size_t kLineValues = 64 / sizeof(T);
-}
-
 template <class T>
 Grid<T>::Grid(int nx_, int ny_, int nz_)
     : nx(nx_),
       ny(ny_),
       nz(nz_),
-      sx(nx_ + 2),
+      sx((nx_ + kLead + 1 + kLead - 1) / kLead * kLead),
       sy(ny_ + 2),
       sz(nz_ + 2),
-      cells((static_cast<std::size_t>(sx) * sy * sz + kLineValues<T> - 1) / kLineValues<T> *
-            kLineValues<T>),
+      cells(static_cast<std::size_t>(sx) * sy * sz),  // a multiple of kLead, as sx is
       f(kQ * cells, T(0)),
       next(kQ * cells, T(0)) {
   for (int q = 0; q < kQ; ++q)

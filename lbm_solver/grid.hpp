@@ -5,8 +5,9 @@
 // Lattice coordinates: interior cell (i, j, k), 0-based, has its centre at (i+.5, j+.5, k+.5);
 // the box faces lie at 0 and n along each axis.
 // Each direction's plane starts on a 64-byte boundary (cells is rounded up to a multiple of
-// 64 bytes' worth of values), so a cell lies at the same offset within its cache line in every
-// plane and the kernel can store whole aligned vectors (non-temporally) in all of them.
+// 64 bytes' worth of values) and every row's first interior cell does too (kLead - 1 unused
+// values precede the low ghost cell, and sx is a multiple of kLead): the kernel stores whole
+// aligned vectors non-temporally, and no cache line holds cells of two rows.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -38,15 +39,17 @@ class Grid {
  public:
   Grid(int nx, int ny, int nz);
 
+  static constexpr int kLead = 64 / sizeof(T);  // values per cache line
+
   int nx, ny, nz;     // interior cells
-  int sx, sy, sz;     // padded extents
-  std::size_t cells;  // values per direction plane: sx * sy * sz rounded up to 64 bytes
+  int sx, sy, sz;     // padded extents (sx >= kLead + nx + 1)
+  std::size_t cells;  // values per direction plane: sx * sy * sz
   using Storage = std::vector<T, CacheAligned<T>>;
   Storage f, next;                          // f[q * cells + cell]: post-collision populations
   std::array<std::ptrdiff_t, kQ> offset{};  // index shift of e_q
 
   std::size_t index(int i, int j, int k) const {  // interior 0-based coordinates, -1..n allowed
-    return static_cast<std::size_t>(i + 1) +
+    return static_cast<std::size_t>(i + kLead) +
            static_cast<std::size_t>(sx) *
                (static_cast<std::size_t>(j + 1) + static_cast<std::size_t>(sy) * (k + 1));
   }

@@ -8,6 +8,8 @@
 // On the lattice's small templates: the vector kernels (collide_stream.cpp) are compiled for a
 // wider instruction set than their callees and only get registers if these are inlined.
 #define PF_INLINE [[gnu::always_inline]] inline
+// Loops over the directions unrolled, so that each direction's constants fold in.
+#define PF_UNROLL _Pragma("GCC unroll 15")
 
 namespace porefrac::lbm {
 
@@ -52,7 +54,7 @@ inline double equilibrium(int q, double rho, double ux, double uy, double uz) {
 template <class T>
 PF_INLINE void equilibria(T rho, const T u[3], T feq[kQ]) {
   const T uu = dot(u, u);
-  for (int q = 0; q < kQ; ++q) feq[q] = equilibrium(q, rho, e_dot(q, u), uu);
+  PF_UNROLL for (int q = 0; q < kQ; ++q) feq[q] = equilibrium(q, rho, e_dot(q, u), uu);
 }
 
 // Density and momentum sum_q f_q (1, e_q), summed in direction order.
@@ -60,7 +62,7 @@ template <class T>
 PF_INLINE void moments(const T* fi, T& rho, T m[3]) {
   rho = T(0);
   m[0] = m[1] = m[2] = T(0);
-  for (int q = 0; q < kQ; ++q) {
+  PF_UNROLL for (int q = 0; q < kQ; ++q) {
     rho += fi[q];
     m[0] += fi[q] * T(kE[q][0]);
     m[1] += fi[q] * T(kE[q][1]);
@@ -70,7 +72,7 @@ PF_INLINE void moments(const T* fi, T& rho, T m[3]) {
 template <class T>
 PF_INLINE T density(const T* fi) {
   T rho = T(0);
-  for (int q = 0; q < kQ; ++q) rho += fi[q];
+  PF_UNROLL for (int q = 0; q < kQ; ++q) rho += fi[q];
   return rho;
 }
 

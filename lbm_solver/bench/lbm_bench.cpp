@@ -1,7 +1,8 @@
 // Lattice update speed against the machine's memory bandwidth, measured in the same run.
 // Prints million lattice updates per second (MLUPS) for pure fluid and for a lattice with
 // about 30 % partially saturated cells, at 1 and 2 threads, and the ratio of the bytes the
-// kernel must move to what a STREAM-like triad achieves.
+// kernel must move to what a STREAM-like triad achieves; and the rate of a whole step, with
+// the boundary fill.
 //   usage: lbm_bench [nx ny nz] [steps]
 #include <omp.h>
 
@@ -24,22 +25,30 @@ double seconds_since(Clock::time_point t0) {
 }
 
 // a = b + s c over arrays far larger than the caches; 3 x 8 bytes per element (STREAM's
-// convention, which does not count the write-allocate read of a).
-double triad_gbs(int threads) {
-  omp_set_num_threads(threads);
-  const std::size_t n = std::size_t(1) << 26;
-  std::vector<double> a(n), b(n, 1.0), c(n, 2.0);
+// convention, which does not count the write-allocate read of a). Measured again before every
+// case, since a shared machine's bandwidth drifts.
+class Triad {
+ public:
+  explicit Triad(int threads) : n_(std::size_t(1) << 25), a_(n_), b_(n_, 1.0), c_(n_, 2.0) {
+    omp_set_num_threads(threads);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) a[i] = 0.0;  // first touch by the threads that use it
-  double best = 1e300;
-  for (int rep = 0; rep < 6; ++rep) {
-    const auto t0 = Clock::now();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 3.0 * c[i];
-    best = std::min(best, seconds_since(t0));
+    for (std::size_t i = 0; i < n_; ++i) a_[i] = 0.0;  // first touch by the threads that use it
   }
-  return 3.0 * 8.0 * n / best / 1e9;
-}
+  double best_gbs() {  // best of 6
+    double best = 1e300;
+    for (int rep = 0; rep < 6; ++rep) {
+      const auto t0 = Clock::now();
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n_; ++i) a_[i] = b_[i] + 3.0 * c_[i];
+      best = std::min(best, seconds_since(t0));
+    }
+    return 3.0 * 8.0 * n_ / best / 1e9;
+  }
+
+ private:
+  std::size_t n_;
+  std::vector<double> a_, b_, c_;
+};
 
 struct Case {
   std::string name;
@@ -59,7 +68,8 @@ std::vector<ParticleMotion> sphere_array(int nx, int ny, int nz) {
   return p;
 }
 
-void run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, double triad) {
+void run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, Triad& triad) {
+  const double triad_gbs = triad.best_gbs();
   omp_set_num_threads(threads);
   ModelSetup s;
   s.cells = {nx, ny, nz};
@@ -80,20 +90,26 @@ void run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, dou
     m->apply_boundaries();
     m->advance(n_particles, loads);
   }
-  const auto t0 = Clock::now();
+  double t_boundaries = 0.0, t_update = 0.0, best = 1e300;
   for (int n = 0; n < steps; ++n) {
+    const auto t0 = Clock::now();
     m->apply_boundaries();
+    const auto t1 = Clock::now();
     m->advance(n_particles, loads);
+    const double t = seconds_since(t1);
+    t_boundaries += std::chrono::duration<double>(t1 - t0).count();
+    t_update += t;
+    best = std::min(best, t);
   }
-  const double t = seconds_since(t0);
   const double cells = static_cast<double>(nx) * ny * nz;
-  const double mlups = cells * steps / t / 1e6;
+  const double mlups = cells / best / 1e6;
   // Two-grid pull: read 15 values, write 15; the fluid rows store non-temporally, so the
   // target is not read first (the PSM rows still read it: their traffic is undercounted).
   const double bytes = (c.single ? 4.0 : 8.0) * 15.0 * 2.0;
   const double gbs = mlups * 1e6 * bytes / 1e9;
-  std::printf("%-22s %7d %9.1f %13.1f %10.0f%% %9.1f%%\n", c.name.c_str(), threads, mlups, gbs,
-              100.0 * gbs / triad, 100.0 * covered / cells);
+  std::printf("%-22s %7d %8.1f %8.1f %9.1f %7.1f %7.0f%% %8.1f %8.1f%%\n", c.name.c_str(), threads,
+              mlups, cells * steps / t_update / 1e6, gbs, triad_gbs, 100.0 * gbs / triad_gbs,
+              cells * steps / (t_update + t_boundaries) / 1e6, 100.0 * covered / cells);
 }
 
 }  // namespace
@@ -113,13 +129,15 @@ int main(int argc, char** argv) {
                         {"trt double, 30% psm", Trt{}, false, true}};
   std::printf(
       "lattice %d x %d x %d, %d steps, D3Q15; kernel traffic counted as 240 B/update "
-      "(double) or 120 B (single): two grids, pull, non-temporal stores\n",
+      "(double) or 120 B (single): two grids, pull, non-temporal stores\n"
+      "MLUPS: the update (collide_stream) in its best step, mean: over all steps; GB/s: MLUPS x "
+      "traffic, against\nthe best of 6 STREAM-like triads (GB/s) run just before the case; step: "
+      "mean MLUPS with the periodic faces' ghost fill\n\n",
       nx, ny, nz, steps);
+  std::printf("%-22s %7s %8s %8s %9s %7s %8s %8s %9s\n", "case", "threads", "MLUPS", "mean", "GB/s",
+              "triad", "of triad", "step", "PSM cells");
   for (int threads : {1, 2}) {
-    const double triad = triad_gbs(threads);
-    std::printf("\nSTREAM-like triad, %d thread(s): %.1f GB/s\n", threads, triad);
-    std::printf("%-22s %7s %9s %13s %11s %10s\n", "case", "threads", "MLUPS", "kernel GB/s",
-                "of triad", "PSM cells");
+    Triad triad(threads);
     for (const Case& c : cases) run_case(c, nx, ny, nz, steps, threads, triad);
   }
   return 0;

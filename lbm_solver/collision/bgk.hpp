@@ -38,7 +38,7 @@ struct Bgk {
     T feq[kQ], src[kQ];
     equilibria(rho, u, feq);
     guo_source<T, Forced>(rho, u, accel, r.omega, r.omega, src);
-    for (int q = 0; q < kQ; ++q) delta[q] = -r.omega * (fi[q] - feq[q]) + src[q];
+    PF_UNROLL for (int q = 0; q < kQ; ++q) delta[q] = -r.omega * (fi[q] - feq[q]) + src[q];
   }
 };
 

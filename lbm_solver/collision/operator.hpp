@@ -31,11 +31,11 @@ PF_INLINE void fluid_velocity(T rho, const T m[3], const T accel[3], T u[3]) {
 template <class T, bool Forced>
 PF_INLINE void guo_source(T rho, const T u[3], const T accel[3], T omega_even, T omega_odd,
                           T src[kQ]) {
-  for (int q = 0; q < kQ; ++q) src[q] = T(0);
+  PF_UNROLL for (int q = 0; q < kQ; ++q) src[q] = T(0);
   if constexpr (Forced) {
     const T F[3] = {rho * accel[0], rho * accel[1], rho * accel[2]};
     const T uF = dot(u, F);
-    for (int q = 0; q < kQ; ++q) {
+    PF_UNROLL for (int q = 0; q < kQ; ++q) {
       const T eu = e_dot(q, u);
       const T eF = e_dot(q, F);
       src[q] = T(kW[q]) * ((T(1) - T(0.5) * omega_even) * (T(9) * eu * eF - T(3) * uF) +

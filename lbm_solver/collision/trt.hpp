@@ -45,7 +45,7 @@ struct Trt {
     T feq[kQ], src[kQ];
     equilibria(rho, u, feq);
     guo_source<T, Forced>(rho, u, accel, r.omega_plus, r.omega_minus, src);
-    for (int q = 0; q < kQ; ++q) {
+    PF_UNROLL for (int q = 0; q < kQ; ++q) {
       const int o = kOpp[q];
       const T plus = T(0.5) * ((fi[q] + fi[o]) - (feq[q] + feq[o]));
       const T minus = T(0.5) * ((fi[q] - fi[o]) - (feq[q] - feq[o]));
