@@ -45,27 +45,41 @@ bool fluid_cells(Grid<T>& g, std::size_t c0, int x0, int x1, const Kernel<T, Op>
   return ok != 0;
 }
 
-// A row that holds partially saturated cells: cell by cell.
+// What the rows that hold partially saturated cells need besides the lattice.
+struct Solids {
+  const Coverage& cov;
+  const std::vector<ParticleMotion>& p;
+  std::vector<LinkLoad>& loads;
+  double tau;
+  // The collision of one covered cell (cov.slot[c] >= 0) from its fluid update.
+  template <class T>
+  PF_INLINE void collide(std::size_t c, int i, int j, int k, const T* fi, const T* delta, T rho,
+                         T* out) const {
+    const std::int32_t s = cov.slot[c];
+    const double centre[3] = {i + 0.5, j + 0.5, k + 0.5};
+    const std::uint32_t b = cov.begin[s];
+    psm_cell(fi, delta, rho, tau, &cov.links[b], cov.begin[s + 1] - b, p, centre, &loads[b], out);
+  }
+};
+
+// Cells x0 <= x < x1 of a row that holds partially saturated cells: cell by cell.
 template <class T, class Op, bool Forced>
-bool mixed_row(Grid<T>& g, int j, int k, const Kernel<T, Op>& r, double tau, const Coverage& cov,
-               const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads) {
+bool mixed_cells(Grid<T>& g, int j, int k, int x0, int x1, const Kernel<T, Op>& r,
+                 const Solids& solids) {
   bool ok = true;
-  std::size_t c = g.index(0, j, k);
-  for (int i = 0; i < g.nx; ++i, ++c) {
+  std::size_t c = g.index(x0, j, k);
+  for (int i = x0; i < x1; ++i, ++c) {
     T fi[kQ], delta[kQ], rho, m[3], u[3];
     PF_UNROLL for (int q = 0; q < kQ; ++q) fi[q] = g.f[q * g.cells + c - g.offset[q]];
     moments(fi, rho, m);
     fluid_velocity<T, Forced>(rho, m, r.accel, u);
     ok = ok && in_band(rho, u);
     Op::template delta<T, Forced>(fi, rho, u, r.accel, r.rates, delta);
-    const std::int32_t s = cov.slot[c];
     T out[kQ];
-    if (s < 0) {
+    if (solids.cov.slot[c] < 0) {
       PF_UNROLL for (int q = 0; q < kQ; ++q) out[q] = fi[q] + delta[q];
     } else {
-      const double centre[3] = {i + 0.5, j + 0.5, k + 0.5};
-      const std::uint32_t b = cov.begin[s];
-      psm_cell(fi, delta, rho, tau, &cov.links[b], cov.begin[s + 1] - b, p, centre, &loads[b], out);
+      solids.collide(c, i, j, k, fi, delta, rho, out);
     }
     PF_UNROLL for (int q = 0; q < kQ; ++q) g.next[q * g.cells + c] = out[q];
   }
@@ -74,14 +88,17 @@ bool mixed_row(Grid<T>& g, int j, int k, const Kernel<T, Op>& r, double tau, con
 
 // fluid_cells on V::kWidth cells at a time: the same expressions on vectors, so the same bits.
 // Rows start on a cache line (see Grid), so every whole vector is stored bypassing the caches
-// (no read for ownership of next: 240 B per double update instead of 360); the last
-// nx mod W cells go through fluid_cells, into a cache line no streamed store touches (a line
-// written both ways is flushed and re-read, which costs more than the streaming saves).
-template <class V, class T, class Op, bool Forced>
-[[gnu::always_inline]] inline bool simd_row(Grid<T>& g, std::size_t c0, const Op& op, double tau,
-                                            const Kernel<T, Op>& r) {
+// (no read for ownership of next: 240 B per double update instead of 360), except a vector
+// that holds a partially saturated cell: stored normally, its covered cells are then redone
+// by the solid collision from the vector's lanes. The last nx mod W cells go cell by cell,
+// into a cache line no streamed store touches (a line written both ways is flushed and
+// re-read, which costs more than the streaming saves).
+template <class V, class T, class Op, bool Forced, bool HasSolid>
+[[gnu::always_inline]] inline bool simd_row(Grid<T>& g, int j, int k, const Op& op,
+                                            const Kernel<T, Op>& r, const Solids& solids) {
   constexpr int W = V::kWidth;
-  const typename Op::template Rates<V> rates = op.template rates<V>(tau);
+  const std::size_t c0 = g.index(0, j, k);
+  const typename Op::template Rates<V> rates = op.template rates<V>(solids.tau);
   const V accel[3] = {V(r.accel[0]), V(r.accel[1]), V(r.accel[2])};
   const T* src[kQ];
   T* dst[kQ];
@@ -100,24 +117,62 @@ template <class V, class T, class Op, bool Forced>
     const V uu = dot(u, u);
     ok &= in_range(rho, T(kMinDensity), T(kMaxDensity), uu, T(kMaxSpeed * kMaxSpeed));
     Op::template delta<V, Forced>(fi, rho, u, accel, rates, delta);
-    PF_UNROLL for (int q = 0; q < kQ; ++q) stream(dst[q] + x, fi[q] + delta[q]);
+    bool covered = false;
+    if constexpr (HasSolid)
+      for (int l = 0; l < W; ++l) covered |= solids.cov.slot[c0 + x + l] >= 0;
+    if (!covered) {
+      PF_UNROLL for (int q = 0; q < kQ; ++q) stream(dst[q] + x, fi[q] + delta[q]);
+      continue;
+    }
+    PF_UNROLL for (int q = 0; q < kQ; ++q)(fi[q] + delta[q]).store(dst[q] + x);
+    T fi_s[kQ][W], delta_s[kQ][W], rho_s[W];
+    PF_UNROLL for (int q = 0; q < kQ; ++q) {
+      fi[q].store(fi_s[q]);
+      delta[q].store(delta_s[q]);
+    }
+    rho.store(rho_s);
+    for (int l = 0; l < W; ++l) {
+      const std::size_t c = c0 + x + l;
+      if (solids.cov.slot[c] < 0) continue;
+      T fl[kQ], dl[kQ], out[kQ];
+      PF_UNROLL for (int q = 0; q < kQ; ++q) {
+        fl[q] = fi_s[q][l];
+        dl[q] = delta_s[q][l];
+      }
+      solids.collide(c, x + l, j, k, fl, dl, rho_s[l], out);
+      PF_UNROLL for (int q = 0; q < kQ; ++q) dst[q][x + l] = out[q];
+    }
   }
   __builtin_ia32_sfence();  // the streamed stores are visible before the step ends
-  const bool tail_ok = fluid_cells<T, Op, Forced>(g, c0, whole, g.nx, r);
+  const bool tail_ok = HasSolid ? mixed_cells<T, Op, Forced>(g, j, k, whole, g.nx, r, solids)
+                                : fluid_cells<T, Op, Forced>(g, c0, whole, g.nx, r);
   return ok == kAll && tail_ok;
 }
 
 // The vector rows, one per instruction set; chosen at run time (see row_kind).
-template <class T, class Op, bool Forced>
-[[gnu::target("avx512f,avx512dq"), gnu::flatten]] bool fluid_row_avx512(Grid<T>& g, std::size_t c0,
-                                                                        const Op& op, double tau,
-                                                                        const Kernel<T, Op>& r) {
-  return simd_row<Simd<T, 64 / sizeof(T)>, T, Op, Forced>(g, c0, op, tau, r);
+template <class T, class Op, bool Forced, bool HasSolid>
+[[gnu::target("avx512f,avx512dq"), gnu::flatten]] bool row_avx512(Grid<T>& g, int j, int k,
+                                                                  const Op& op,
+                                                                  const Kernel<T, Op>& r,
+                                                                  const Solids& solids) {
+  return simd_row<Simd<T, 64 / sizeof(T)>, T, Op, Forced, HasSolid>(g, j, k, op, r, solids);
 }
-template <class T, class Op, bool Forced>
-[[gnu::target("avx2"), gnu::flatten]] bool fluid_row_avx2(Grid<T>& g, std::size_t c0, const Op& op,
-                                                          double tau, const Kernel<T, Op>& r) {
-  return simd_row<Simd<T, 32 / sizeof(T)>, T, Op, Forced>(g, c0, op, tau, r);
+template <class T, class Op, bool Forced, bool HasSolid>
+[[gnu::target("avx2"), gnu::flatten]] bool row_avx2(Grid<T>& g, int j, int k, const Op& op,
+                                                    const Kernel<T, Op>& r, const Solids& solids) {
+  return simd_row<Simd<T, 32 / sizeof(T)>, T, Op, Forced, HasSolid>(g, j, k, op, r, solids);
+}
+
+// One row with the kernels of instruction set `kind`.
+template <class T, class Op, bool Forced, bool HasSolid>
+bool row(int kind, Grid<T>& g, int j, int k, const Op& op, const Kernel<T, Op>& r,
+         const Solids& solids) {
+  if (kind == 2) return row_avx512<T, Op, Forced, HasSolid>(g, j, k, op, r, solids);
+  if (kind == 1) return row_avx2<T, Op, Forced, HasSolid>(g, j, k, op, r, solids);
+  if constexpr (HasSolid)
+    return mixed_cells<T, Op, Forced>(g, j, k, 0, g.nx, r, solids);
+  else
+    return fluid_cells<T, Op, Forced>(g, g.index(0, j, k), 0, g.nx, r);
 }
 
 // 2: AVX-512 (F and DQ), 1: AVX2 (neither enables FMA, which would change the rounding), 0: the
@@ -133,23 +188,16 @@ int row_kind() {
 }
 
 template <class T, class Op, bool Forced>
-bool update(Grid<T>& g, const Kernel<T, Op>& r, const Op& op, double tau, const Coverage& cov,
-            const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads) {
+bool update(Grid<T>& g, const Kernel<T, Op>& r, const Op& op, const Solids& solids) {
   bool healthy = true;
-  const bool any_solid = !cov.links.empty();
+  const bool any_solid = !solids.cov.links.empty();
   const int kind = row_kind();
 #pragma omp parallel for collapse(2) schedule(static) reduction(&& : healthy)
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j) {
-      bool ok;
-      if (any_solid && cov.row_has_solid[j + g.ny * k])
-        ok = mixed_row<T, Op, Forced>(g, j, k, r, tau, cov, p, loads);
-      else if (kind == 2)
-        ok = fluid_row_avx512<T, Op, Forced>(g, g.index(0, j, k), op, tau, r);
-      else if (kind == 1)
-        ok = fluid_row_avx2<T, Op, Forced>(g, g.index(0, j, k), op, tau, r);
-      else
-        ok = fluid_cells<T, Op, Forced>(g, g.index(0, j, k), 0, g.nx, r);
+      const bool ok = any_solid && solids.cov.row_has_solid[j + g.ny * k]
+                          ? row<T, Op, Forced, true>(kind, g, j, k, op, r, solids)
+                          : row<T, Op, Forced, false>(kind, g, j, k, op, r, solids);
       healthy = healthy && ok;
     }
   g.swap();
@@ -169,8 +217,9 @@ StepResult collide_stream(Grid<T>& g, const UpdateOptions& opt, const Coverage& 
         const Kernel<T, Op> r{op.template rates<T>(opt.tau),
                               {static_cast<T>(opt.accel[0]), static_cast<T>(opt.accel[1]),
                                static_cast<T>(opt.accel[2])}};
-        return forced ? update<T, Op, true>(g, r, op, opt.tau, cov, p, loads)
-                      : update<T, Op, false>(g, r, op, opt.tau, cov, p, loads);
+        const Solids solids{cov, p, loads, opt.tau};
+        return forced ? update<T, Op, true>(g, r, op, solids)
+                      : update<T, Op, false>(g, r, op, solids);
       },
       opt.collision);
   return StepResult{ok};

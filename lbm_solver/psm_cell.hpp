@@ -36,16 +36,16 @@ inline void psm_cell(const T* fi, const T* delta, T rho, double tau, const Link*
   double gamma_sum = 0.0;
   for (std::size_t l = 0; l < n_links; ++l) gamma_sum += links[l].gamma;
   const double b_total = psm_weight(std::min(1.0, gamma_sum), tau);
-  for (int q = 0; q < kQ; ++q) out[q] = fi[q] + static_cast<T>(1.0 - b_total) * delta[q];
+  PF_UNROLL for (int q = 0; q < kQ; ++q) out[q] = fi[q] + static_cast<T>(1.0 - b_total) * delta[q];
   for (std::size_t l = 0; l < n_links; ++l) {
     double vs[3];
     link_solid_velocity(links[l], p, centre, vs);
     const double b = b_total * links[l].gamma / gamma_sum;
     double feq_s[kQ];
-    for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, vs[0], vs[1], vs[2]);
+    PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, vs[0], vs[1], vs[2]);
     const bool moving = links[l].particle >= 0;  // a static solid's load goes nowhere
     double mom[3] = {0.0, 0.0, 0.0};
-    for (int q = 0; q < kQ; ++q) {
+    PF_UNROLL for (int q = 0; q < kQ; ++q) {
       const int o = kOpp[q];
       const double omega_s = b * ((fi[o] - feq_s[o]) - (fi[q] - feq_s[q]));
       out[q] += static_cast<T>(omega_s);
