@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <type_traits>
 #include <variant>
 
+#include "psm_vector.hpp"
 #include "simd.hpp"
 
 namespace porefrac::lbm {
@@ -88,9 +90,10 @@ bool mixed_cells(Grid<T>& g, int j, int k, int x0, int x1, const Kernel<T, Op>& 
 
 // fluid_cells on V::kWidth cells at a time: the same expressions on vectors, so the same bits.
 // Rows start on a cache line (see Grid), so every whole vector is stored bypassing the caches
-// (no read for ownership of next: 240 B per double update instead of 360), except a vector
-// that holds a partially saturated cell: stored normally, its covered cells are then redone
-// by the solid collision from the vector's lanes. The last nx mod W cells go cell by cell,
+// (no read for ownership of next: 240 B per double update instead of 360). A vector that
+// holds partially saturated cells runs the solid collision on all its lanes (psm_vector) in
+// double precision; in single precision it is stored normally and its covered cells are
+// redone one by one from its lanes. The last nx mod W cells go cell by cell,
 // into a cache line no streamed store touches (a line written both ways is flushed and
 // re-read, which costs more than the streaming saves).
 template <class V, class T, class Op, bool Forced, bool HasSolid>
@@ -122,6 +125,13 @@ template <class V, class T, class Op, bool Forced, bool HasSolid>
       for (int l = 0; l < W; ++l) covered |= solids.cov.slot[c0 + x + l] >= 0;
     if (!covered) {
       PF_UNROLL for (int q = 0; q < kQ; ++q) stream(dst[q] + x, fi[q] + delta[q]);
+      continue;
+    }
+    if constexpr (std::is_same_v<T, double>) {
+      V out[kQ];
+      psm_vector<W>(fi, delta, rho, c0 + x, x, j, k, solids.cov, solids.p, solids.tau,
+                    solids.loads.data(), out);
+      PF_UNROLL for (int q = 0; q < kQ; ++q) stream(dst[q] + x, out[q]);
       continue;
     }
     PF_UNROLL for (int q = 0; q < kQ; ++q)(fi[q] + delta[q]).store(dst[q] + x);

@@ -9,6 +9,7 @@
 #include <immintrin.h>
 
 #include <cstring>
+#include <type_traits>
 
 // Simd values only live inside those functions (all inlined), never across a call boundary.
 #pragma GCC diagnostic ignored "-Wpsabi"
@@ -18,6 +19,8 @@ namespace porefrac::lbm {
 template <class T, int W>
 struct Simd {
   typedef T V __attribute__((vector_size(W * sizeof(T))));
+  using Lane = std::conditional_t<sizeof(T) == 8, long long, int>;
+  typedef Lane M __attribute__((vector_size(W * sizeof(T))));  // lane masks: 0 or -1
   static constexpr int kWidth = W;
   V v;
 
@@ -56,6 +59,14 @@ struct Simd {
     return *this;
   }
 };
+
+// Per lane: lane l of a where take[l], of b elsewhere.
+template <class T, int W>
+inline Simd<T, W> select(const bool (&take)[W], Simd<T, W> a, Simd<T, W> b) {
+  typename Simd<T, W>::M m;
+  for (int l = 0; l < W; ++l) m[l] = take[l] ? -1 : 0;
+  return Simd<T, W>::of(m ? a.v : b.v);
+}
 
 // Stores v at p (on a vector boundary) bypassing the caches: no read for ownership.
 [[gnu::target("avx512f")]] inline void stream(double* p, Simd<double, 8> v) {

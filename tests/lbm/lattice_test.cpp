@@ -63,12 +63,25 @@ TEST(Lattice, EquilibriumMomentsUpToSecondOrder) {
 }
 
 namespace {
+// Two overlapping moving, spinning spheres and a static slab with gamma 0.8 over z < 1.7:
+// cells covered once, twice, partly and fully.
+std::vector<ParticleMotion> spheres() {
+  return {ParticleMotion{{6.3, 3.1, 4.2}, {0.01, -0.004, 0.002}, {0.001, 0.002, -0.003}, 3.4},
+          ParticleMotion{{10.2, 3.6, 4.9}, {-0.006, 0.003, 0.0}, {0.0, -0.002, 0.001}, 2.7}};
+}
+
+struct Box {
+  std::vector<double> populations;  // interior, as double
+  std::vector<LinkLoad> loads;
+};
+
 // A periodic box with a perturbed forced flow, n steps, vector rows on or off; nx = 21 is no
-// multiple of a vector, so rows have a head and a tail that overlap the aligned part.
+// multiple of a vector, so every row ends in cells that the vector loop leaves to the
+// cell-by-cell code. With solids, the spheres and the slab are imprinted.
 template <class T>
-std::vector<T> forced_box(const Collision& c, bool vector_rows, int n) {
+Box forced_box(const Collision& c, bool vector_rows, int n, bool solids = false) {
   allow_vector_rows(vector_rows);
-  Grid<T> g(21, 6, 5);
+  Grid<T> g(21, 7, 9);
   for (int q = 0; q < kQ; ++q)
     for (std::size_t cell = 0; cell < g.cells; ++cell)
       g.at(q, cell) *= static_cast<T>(1.0 + 0.01 * std::sin(0.37 * cell + q));
@@ -80,28 +93,56 @@ std::vector<T> forced_box(const Collision& c, bool vector_rows, int n) {
   o.tau = 0.7;
   o.accel[0] = 1e-5;
   o.accel[2] = -3e-6;
-  const Coverage cov;
-  std::vector<LinkLoad> loads;
+  Coverage cov;
+  const std::vector<ParticleMotion> p = solids ? spheres() : std::vector<ParticleMotion>{};
+  if (solids) {
+    std::vector<Link> slab;
+    add_static_solid(
+        g, [](const double x[3]) { return x[2] - 1.7; }, 0.8, 2, slab);
+    sort_static_links(slab);
+    cover(g, slab, p, 2, cov);
+  }
+  Box out;
   for (int step = 0; step < n; ++step) {
     b.apply(g);
-    EXPECT_TRUE(collide_stream(g, o, cov, {}, loads).healthy);
+    EXPECT_TRUE(collide_stream(g, o, cov, p, out.loads).healthy);
   }
   allow_vector_rows(true);
-  std::vector<T> interior;
   for (int q = 0; q < kQ; ++q)
     for (int k = 0; k < g.nz; ++k)
       for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i) interior.push_back(g.at(q, g.index(i, j, k)));
-  return interior;
+        for (int i = 0; i < g.nx; ++i) out.populations.push_back(g.at(q, g.index(i, j, k)));
+  return out;
+}
+
+template <class T>
+void expect_same_bits(const Collision& c, bool solids) {
+  const Box a = forced_box<T>(c, false, 12, solids), b = forced_box<T>(c, true, 12, solids);
+  ASSERT_EQ(a.populations.size(), b.populations.size());
+  EXPECT_EQ(std::memcmp(a.populations.data(), b.populations.data(),
+                        a.populations.size() * sizeof(double)),
+            0);
+  ASSERT_EQ(a.loads.size(), b.loads.size());
+  EXPECT_EQ(std::memcmp(a.loads.data(), b.loads.data(), a.loads.size() * sizeof(LinkLoad)), 0);
 }
 }  // namespace
 
 TEST(Lattice, VectorRowsGiveTheBitsOfThePortableLoop) {
   for (const Collision& c : {Collision{Bgk{}}, Collision{Trt{}}}) {
-    const auto d0 = forced_box<double>(c, false, 12), d1 = forced_box<double>(c, true, 12);
-    ASSERT_EQ(d0.size(), d1.size());
-    EXPECT_EQ(std::memcmp(d0.data(), d1.data(), d0.size() * sizeof(double)), 0);
-    const auto f0 = forced_box<float>(c, false, 12), f1 = forced_box<float>(c, true, 12);
-    EXPECT_EQ(std::memcmp(f0.data(), f1.data(), f0.size() * sizeof(float)), 0);
+    expect_same_bits<double>(c, false);
+    expect_same_bits<float>(c, false);
+  }
+}
+
+TEST(Lattice, VectorRowsWithSolidsGiveTheBitsOfThePortableLoop) {
+  const Box fluid = forced_box<double>(Bgk{}, true, 1, false),
+            solid = forced_box<double>(Bgk{}, true, 1, true);
+  ASSERT_GT(solid.loads.size(), 100u);  // the solids cover cells
+  EXPECT_NE(std::memcmp(fluid.populations.data(), solid.populations.data(),
+                        fluid.populations.size() * sizeof(double)),
+            0);
+  for (const Collision& c : {Collision{Bgk{}}, Collision{Trt{}}}) {
+    expect_same_bits<double>(c, true);
+    expect_same_bits<float>(c, true);
   }
 }
