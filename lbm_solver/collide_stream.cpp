@@ -247,13 +247,17 @@ void allow_vector_rows(bool allow) {
 void sum_loads(const Coverage& cov, const std::vector<LinkLoad>& loads, std::size_t n_particles,
                std::vector<LinkLoad>& per_particle) {
   per_particle.assign(n_particles, LinkLoad{{0, 0, 0}, {0, 0, 0}});
-  for (std::size_t l = 0; l < cov.links.size(); ++l) {
-    if (cov.links[l].particle < 0) continue;
-    LinkLoad& t = per_particle[cov.links[l].particle];
-    for (int a = 0; a < 3; ++a) {
-      t.force[a] += loads[l].force[a];
-      t.torque[a] += loads[l].torque[a];
-    }
+  const long n = static_cast<long>(std::min(n_particles, cov.position.size()));
+  // A particle's links in cell order are its links in link order: each sum runs in link
+  // order, whichever thread does it.
+#pragma omp parallel for schedule(dynamic, 16) if (n > 16)
+  for (long p = 0; p < n; ++p) {
+    LinkLoad& t = per_particle[p];
+    for (const std::uint32_t l : cov.position[p])
+      for (int a = 0; a < 3; ++a) {
+        t.force[a] += loads[l].force[a];
+        t.torque[a] += loads[l].torque[a];
+      }
   }
 }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include <omp.h>
 
 #include "cell_area.hpp"
 
@@ -157,42 +160,98 @@ void particle_links(const Grid<T>& g, const ParticleMotion& m, std::int32_t inde
 template <class T>
 void cover(const Grid<T>& g, const std::vector<Link>& static_links,
            const std::vector<ParticleMotion>& p, int depth, Coverage& cov) {
-  if (cov.slot.size() != g.cells) cov.slot.assign(g.cells, -1);
-  for (std::size_t c : cov.slot_cells) cov.slot[c] = -1;
   const long np = static_cast<long>(p.size());
   cov.scratch.resize(p.size());
+  cov.position.resize(p.size());
 #pragma omp parallel for schedule(dynamic, 4) if (np > 8)
-  for (long pi = 0; pi < np; ++pi)
+  for (long pi = 0; pi < np; ++pi) {
     particle_links(g, p[pi], static_cast<std::int32_t>(pi), depth, cov.scratch[pi]);
-  // Counting sort by cell: static links first (in their sorted order), then the particles'
-  // in particle order, which is the (cell, particle) order a sort would give.
-  cov.count.assign(g.cells + 1, 0);
-  std::size_t total = static_links.size();
-  for (const Link& l : static_links) ++cov.count[l.cell + 1];
-  for (const auto& links : cov.scratch) {
-    total += links.size();
-    for (const Link& l : links) ++cov.count[l.cell + 1];
+    cov.position[pi].resize(cov.scratch[pi].size());
   }
-  for (std::size_t c = 0; c < g.cells; ++c) cov.count[c + 1] += cov.count[c];
-  cov.links.resize(total);
-  for (const Link& l : static_links) cov.links[cov.count[l.cell]++] = l;
-  for (const auto& links : cov.scratch)
-    for (const Link& l : links) cov.links[cov.count[l.cell]++] = l;
-  cov.begin.clear();
-  cov.slot_cells.clear();
+  // Every source (the static links, then each particle's) is in cell order; the merge puts
+  // the links in (cell, source) order, which is the (cell, particle) order a sort would give.
+  // Each thread merges the cells of one block of whole rows: counts, prefix sums and slots
+  // within its block, offsets from the blocks before it. The result is the same for any
+  // number of threads.
+  const std::size_t sources = p.size() + 1, rows = static_cast<std::size_t>(g.sy) * g.sz;
+  auto source = [&](std::size_t s) -> const std::vector<Link>& {
+    return s == 0 ? static_links : cov.scratch[s - 1];
+  };
+  cov.count.resize(g.cells);
+  cov.slot.resize(g.cells);
   cov.row_has_solid.assign(static_cast<std::size_t>(g.ny) * g.nz, 0);
-  for (std::uint32_t l = 0; l < cov.links.size(); ++l) {
-    if (l == 0 || cov.links[l].cell != cov.links[l - 1].cell) {
-      const std::size_t c = cov.links[l].cell;
-      cov.slot[c] = static_cast<std::int32_t>(cov.begin.size());
-      cov.begin.push_back(l);
-      cov.slot_cells.push_back(c);
-      const std::size_t row = c / g.sx;  // (j + 1) + sy (k + 1)
+  std::vector<std::size_t> block_links, block_slots;
+#pragma omp parallel
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    {
+      block_links.assign(nt + 1, 0);
+      block_slots.assign(nt + 1, 0);
+    }
+    const std::size_t c0 = rows * t / nt * g.sx, c1 = rows * (t + 1) / nt * g.sx;
+    std::vector<std::pair<std::size_t, std::size_t>> range(sources);  // links in [c0, c1)
+    auto cell_below = [](const Link& l, std::size_t c) { return l.cell < c; };
+    for (std::size_t s = 0; s < sources; ++s) {
+      const std::vector<Link>& v = source(s);
+      const auto lo = std::lower_bound(v.begin(), v.end(), c0, cell_below);
+      const auto hi = std::lower_bound(lo, v.end(), c1, cell_below);
+      range[s] = {static_cast<std::size_t>(lo - v.begin()),
+                  static_cast<std::size_t>(hi - v.begin())};
+    }
+    std::uint32_t* count = cov.count.data();  // (pointers, so that stores need no reloads)
+    std::fill(count + c0, count + c1, 0u);
+    for (std::size_t s = 0; s < sources; ++s) {
+      const Link* v = source(s).data();
+      for (std::size_t n = range[s].first; n < range[s].second; ++n) ++count[v[n].cell];
+    }
+    std::size_t links = 0, slots = 0;
+    for (std::size_t c = c0; c < c1; ++c) {  // count -> first link of the cell, in the block
+      const std::uint32_t n = count[c];
+      count[c] = static_cast<std::uint32_t>(links);
+      links += n;
+      slots += n > 0;
+    }
+    block_links[t + 1] = links;
+    block_slots[t + 1] = slots;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int b = 0; b < nt; ++b) {
+        block_links[b + 1] += block_links[b];
+        block_slots[b + 1] += block_slots[b];
+      }
+      cov.links.resize(block_links[nt]);
+      cov.begin.resize(block_slots[nt] + 1);
+      cov.slot_cells.resize(block_slots[nt]);
+      cov.begin[block_slots[nt]] = static_cast<std::uint32_t>(block_links[nt]);
+    }
+    const std::size_t link0 = block_links[t];
+    Link* out = cov.links.data() + link0;
+    for (std::size_t s = 0; s < sources; ++s) {
+      const Link* v = source(s).data();
+      std::uint32_t* position = s > 0 ? cov.position[s - 1].data() : nullptr;
+      for (std::size_t n = range[s].first; n < range[s].second; ++n) {
+        const std::uint32_t at = count[v[n].cell]++;
+        out[at] = v[n];
+        if (position) position[n] = static_cast<std::uint32_t>(link0 + at);
+      }
+    }
+    std::size_t slot = block_slots[t], end = 0;  // count[c] is now the end of cell c's links
+    for (std::size_t c = c0; c < c1; ++c) {
+      if (count[c] == end) {
+        cov.slot[c] = -1;
+        continue;
+      }
+      cov.slot[c] = static_cast<std::int32_t>(slot);
+      cov.begin[slot] = static_cast<std::uint32_t>(link0 + end);
+      cov.slot_cells[slot++] = c;
+      end = count[c];
+      const std::size_t row = c / g.sx;  // (j + 1) + sy (k + 1): rows of its own block
       const std::size_t j = row % g.sy - 1, k = row / g.sy - 1;
       cov.row_has_solid[j + static_cast<std::size_t>(g.ny) * k] = 1;
     }
   }
-  cov.begin.push_back(static_cast<std::uint32_t>(cov.links.size()));
 }
 
 void sort_static_links(std::vector<Link>& links) {

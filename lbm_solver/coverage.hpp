@@ -32,9 +32,10 @@ struct Coverage {
   std::vector<std::uint32_t> begin;  // links of slot s: [begin[s], begin[s+1])
   std::vector<std::int32_t> slot;    // per grid cell: -1 or its slot
   std::vector<std::size_t> slot_cells;
-  std::vector<std::uint8_t> row_has_solid;  // per (j, k) row: any slot in it
-  std::vector<std::vector<Link>> scratch;   // per particle, reused between steps
-  std::vector<std::uint32_t> count;         // per cell, for the counting sort
+  std::vector<std::uint8_t> row_has_solid;           // per (j, k) row: any slot in it
+  std::vector<std::vector<Link>> scratch;            // per particle, its links in cell order
+  std::vector<std::vector<std::uint32_t>> position;  // per particle, where they are in links
+  std::vector<std::uint32_t> count;                  // per cell, for the merge
 };
 
 // Signed distance (lattice units, negative inside) to a solid's surface.
