@@ -186,15 +186,14 @@ bool row(int kind, Grid<T>& g, int j, int k, const Op& op, const Kernel<T, Op>& 
 }
 
 // 2: AVX-512 (F and DQ), 1: AVX2 (neither enables FMA, which would change the rounding), 0: the
-// compiler's vectorisation of fluid_cells.
-std::atomic<bool> vector_rows{true};
+// compiler's vectorisation of fluid_cells; at most the limit set by limit_vector_rows.
+std::atomic<int> vector_limit{2};
 
 int row_kind() {
-  if (!vector_rows.load(std::memory_order_relaxed)) return 0;
   static const int isa = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") ? 2
                          : __builtin_cpu_supports("avx2")                                        ? 1
                                                           : 0;
-  return isa;
+  return std::min(isa, vector_limit.load(std::memory_order_relaxed));
 }
 
 template <class T, class Op, bool Forced>
@@ -240,8 +239,8 @@ template StepResult collide_stream(Grid<float>&, const UpdateOptions&, const Cov
 template StepResult collide_stream(Grid<double>&, const UpdateOptions&, const Coverage&,
                                    const std::vector<ParticleMotion>&, std::vector<LinkLoad>&);
 
-void allow_vector_rows(bool allow) {
-  vector_rows.store(allow, std::memory_order_relaxed);
+void limit_vector_rows(VectorRows limit) {
+  vector_limit.store(static_cast<int>(limit), std::memory_order_relaxed);
 }
 
 void sum_loads(const Coverage& cov, const std::vector<LinkLoad>& loads, std::size_t n_particles,

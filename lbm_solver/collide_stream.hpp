@@ -34,10 +34,11 @@ template <class T>
 StepResult collide_stream(Grid<T>& g, const UpdateOptions& opt, const Coverage& cov,
                           const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads);
 
-// Rows without solids run W cells at a time on AVX-512 or AVX2 where the processor has them
-// (same bits as the portable loop; next is then written with non-temporal stores). false sends
-// every row through the portable loop (for tests that compare the two).
-void allow_vector_rows(bool allow);
+// Rows run W cells at a time on AVX-512 or AVX2 where the processor has them (same bits as
+// the portable loop; next is then written with non-temporal stores). Tests that compare the
+// paths cap the instruction set: kPortable sends every row through the portable loop.
+enum class VectorRows { kPortable = 0, kAvx2 = 1, kBest = 2 };
+void limit_vector_rows(VectorRows limit);
 
 // Sums link loads per particle in link order: bit-identical for any thread count. Static
 // solids (particle < 0) feel no force.

@@ -79,8 +79,8 @@ struct Box {
 // multiple of a vector, so every row ends in cells that the vector loop leaves to the
 // cell-by-cell code. With solids, the spheres and the slab are imprinted.
 template <class T>
-Box forced_box(const Collision& c, bool vector_rows, int n, bool solids = false) {
-  allow_vector_rows(vector_rows);
+Box forced_box(const Collision& c, VectorRows rows, int n, bool solids = false) {
+  limit_vector_rows(rows);
   Grid<T> g(21, 7, 9);
   for (int q = 0; q < kQ; ++q)
     for (std::size_t cell = 0; cell < g.cells; ++cell)
@@ -107,7 +107,7 @@ Box forced_box(const Collision& c, bool vector_rows, int n, bool solids = false)
     b.apply(g);
     EXPECT_TRUE(collide_stream(g, o, cov, p, out.loads).healthy);
   }
-  allow_vector_rows(true);
+  limit_vector_rows(VectorRows::kBest);
   for (int q = 0; q < kQ; ++q)
     for (int k = 0; k < g.nz; ++k)
       for (int j = 0; j < g.ny; ++j)
@@ -115,15 +115,22 @@ Box forced_box(const Collision& c, bool vector_rows, int n, bool solids = false)
   return out;
 }
 
+// AVX2 and the best instruction set of the machine against the portable loop (where the
+// machine lacks one, its rows are the portable loop's and the comparison is trivially equal).
 template <class T>
 void expect_same_bits(const Collision& c, bool solids) {
-  const Box a = forced_box<T>(c, false, 12, solids), b = forced_box<T>(c, true, 12, solids);
-  ASSERT_EQ(a.populations.size(), b.populations.size());
-  EXPECT_EQ(std::memcmp(a.populations.data(), b.populations.data(),
-                        a.populations.size() * sizeof(double)),
-            0);
-  ASSERT_EQ(a.loads.size(), b.loads.size());
-  EXPECT_EQ(std::memcmp(a.loads.data(), b.loads.data(), a.loads.size() * sizeof(LinkLoad)), 0);
+  const Box a = forced_box<T>(c, VectorRows::kPortable, 12, solids);
+  for (const VectorRows rows : {VectorRows::kAvx2, VectorRows::kBest}) {
+    const Box b = forced_box<T>(c, rows, 12, solids);
+    ASSERT_EQ(a.populations.size(), b.populations.size());
+    EXPECT_EQ(std::memcmp(a.populations.data(), b.populations.data(),
+                          a.populations.size() * sizeof(double)),
+              0)
+        << static_cast<int>(rows);
+    ASSERT_EQ(a.loads.size(), b.loads.size());
+    EXPECT_EQ(std::memcmp(a.loads.data(), b.loads.data(), a.loads.size() * sizeof(LinkLoad)), 0)
+        << static_cast<int>(rows);
+  }
 }
 }  // namespace
 
@@ -135,8 +142,8 @@ TEST(Lattice, VectorRowsGiveTheBitsOfThePortableLoop) {
 }
 
 TEST(Lattice, VectorRowsWithSolidsGiveTheBitsOfThePortableLoop) {
-  const Box fluid = forced_box<double>(Bgk{}, true, 1, false),
-            solid = forced_box<double>(Bgk{}, true, 1, true);
+  const Box fluid = forced_box<double>(Bgk{}, VectorRows::kBest, 1, false),
+            solid = forced_box<double>(Bgk{}, VectorRows::kBest, 1, true);
   ASSERT_GT(solid.loads.size(), 100u);  // the solids cover cells
   EXPECT_NE(std::memcmp(fluid.populations.data(), solid.populations.data(),
                         fluid.populations.size() * sizeof(double)),
