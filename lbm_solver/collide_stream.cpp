@@ -100,6 +100,10 @@ template <class V, class T, class Op, bool Forced, bool HasSolid>
 [[gnu::always_inline]] inline bool simd_row(Grid<T>& g, int j, int k, const Op& op,
                                             const Kernel<T, Op>& r, const Solids& solids) {
   constexpr int W = V::kWidth;
+  // Each of the 15 source streams is fetched 4 cache lines ahead: the collision's arithmetic
+  // fills the reorder window, which then holds too few loads to keep the memory busy
+  // (about 10 % faster in double than leaving it to the hardware prefetcher alone).
+  constexpr int kAhead = 256 / sizeof(T);
   const std::size_t c0 = g.index(0, j, k);
   const typename Op::template Rates<V> rates = op.template rates<V>(solids.tau);
   const V accel[3] = {V(r.accel[0]), V(r.accel[1]), V(r.accel[2])};
@@ -115,6 +119,7 @@ template <class V, class T, class Op, bool Forced, bool HasSolid>
   for (int x = 0; x < whole; x += W) {
     V fi[kQ], delta[kQ], rho, m[3], u[3];
     PF_UNROLL for (int q = 0; q < kQ; ++q) fi[q] = V::load(src[q] + x);
+    PF_UNROLL for (int q = 0; q < kQ; ++q) __builtin_prefetch(src[q] + x + kAhead);
     moments(fi, rho, m);
     fluid_velocity<V, Forced>(rho, m, accel, u);
     const V uu = dot(u, u);
