@@ -1,5 +1,8 @@
 #include "transport/endpoint.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <stdexcept>
 
 namespace porefrac::transport {
@@ -10,10 +13,28 @@ double seconds_since(Clock::time_point t0) {
 }
 }  // namespace
 
+std::string bus_url(const std::string& url, const std::string& rmem_max_file) {
+  constexpr long long kFallback = 4 << 20, kMost = 64 << 20;
+  std::string u = url;
+  if (u.empty()) {
+    const char* env = std::getenv("LCM_DEFAULT_URL");
+    u = env && *env ? env : "udpm://239.255.76.67:7667?ttl=0";
+  }
+  if (u.rfind("udpm://", 0) != 0 || u.find("recv_buf_size=") != std::string::npos) return u;
+  long long bytes = 0;
+  std::ifstream in(rmem_max_file);
+  if (!(in >> bytes) || bytes <= 0) bytes = kFallback;
+  bytes = std::min(bytes, kMost);
+  return u + (u.find('?') == std::string::npos ? "?" : "&") +
+         "recv_buf_size=" + std::to_string(bytes);
+}
+
 Endpoint::Endpoint(const EndpointOptions& options)
-    : options_(options), lcm_(options.url), faults_(options.drop_fraction, options.drop_seed) {
+    : options_(options),
+      lcm_(bus_url(options.url)),
+      faults_(options.drop_fraction, options.drop_seed) {
   if (!lcm_.good())
-    throw std::runtime_error("cannot open LCM (url '" + options.url +
+    throw std::runtime_error("cannot open LCM (url '" + bus_url(options.url) +
                              "'); is there a multicast route on loopback?");
   listen<porefrac::resend_t>(channel::kResend);
 }

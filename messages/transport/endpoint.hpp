@@ -27,8 +27,16 @@ struct Counters {
   std::int64_t resends = 0;    // resend requests this endpoint sent
 };
 
+// The LCM URL an endpoint opens: url, or when empty $LCM_DEFAULT_URL, or LCM's default
+// multicast group. A udpm URL without recv_buf_size gets one of rmem_max bytes (read from
+// /proc/sys/net/core/rmem_max, at most 64 MiB): a large message (KINEMATICS of 10^4
+// particles is 1.1 MB, sent in 64 kB fragments) must fit in the socket while its receiver
+// computes, and the kernel's default (about 208 kB) loses fragments until they are resent.
+std::string bus_url(const std::string& url,
+                    const std::string& rmem_max_file = "/proc/sys/net/core/rmem_max");
+
 struct EndpointOptions {
-  std::string url;  // empty: LCM default (or $LCM_DEFAULT_URL)
+  std::string url;  // empty: LCM default (or $LCM_DEFAULT_URL); see bus_url
   std::int64_t run_id = 0;
   std::string name;  // role of this process, used as requester in resend requests
   double drop_fraction = 0.0;

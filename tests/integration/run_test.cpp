@@ -228,3 +228,36 @@ TEST(Run, SettlingSpheropolyhedronIsImprintedAndDragged) {
   for (double g : gamma) volume += g * std::pow(5e-4, 3);
   EXPECT_NEAR(volume / exact, 1.0, 0.01);
 }
+
+// 10 164 spheres: KINEMATICS and HYDRO of 1.1 MB each cross the bus (LCM fragments) every step
+// with the default settings.
+TEST(Run, TenThousandSpheresCrossTheBusEveryStep) {
+  const int n = 22, layers = 21;
+  const double d = 2e-3;
+  std::ostringstream scene;
+  scene << "[run]\ndt = 2.5e-4\nduration = 7.5e-4\noutput_interval = 7.5e-4\nseed = 7\n"
+        << "[domain]\nsize = [" << (n + 2) * d << ", " << (n + 2) * d << ", " << (layers + 4) * d
+        << "]\ngravity = [0.0, 0.0, -9.81]\n"
+        << "[fluid]\ndensity = 1000.0\nviscosity = 1.0e-3\n[fluid.lattice]\ndx = 1.0e-3\n"
+        << "[solid]\neffects = [\"gravity\", \"buoyancy\", \"hydrodynamics\", \"wall_contact\"]\n"
+        << "substeps = 4\nwall_stiffness = 50.0\nrestitution = 0.5\n";
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        scene << "[[solid.spheres]]\nradius = 0.7e-3\ndensity = 1500.0\nposition = ["
+              << (1.5 + i) * d << ", " << (1.5 + j) * d << ", " << (1.5 + k) * d << "]\n";
+  const std::string file = fresh_out_dir("many_spheres_scene") + ".toml";
+  std::ofstream(file) << scene.str();
+  const std::string out = fresh_out_dir("many_spheres");
+  const RunResult r = run_scene(file, out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(slurp(out + "/summary.json").find("\"steps_completed\": 3"), std::string::npos);
+  std::vector<hsize_t> dims;
+  const auto f = read_doubles(out + "/particles.h5", "hydro_force", &dims);
+  ASSERT_EQ(dims.size(), 3u);
+  EXPECT_EQ(dims[1], static_cast<hsize_t>(n * n * layers));
+  // Every sphere, settling from rest, got a load from the fluid in the last frame.
+  std::size_t loaded = 0;
+  for (hsize_t p = 0; p < dims[1]; ++p) loaded += f[3 * ((dims[0] - 1) * dims[1] + p) + 2] != 0.0;
+  EXPECT_EQ(loaded, dims[1]);
+}

@@ -3,8 +3,13 @@
 // on timeout. Hostile traffic on every channel is in fuzz_test.cpp.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
@@ -150,4 +155,33 @@ TEST(Endpoint, RunLimitsApplyToWhatIsReceivedAndPublished) {
   h.id = {0};
   h.force = h.torque = {{0.0, 0.0, 0.0}};
   EXPECT_NO_THROW(rx.publish("T_HYDRO", h));
+}
+
+TEST(BusUrl, UdpmUrlsAskForTheLargestSocketBufferTheKernelGrants) {
+  const std::string file = ::testing::TempDir() + "rmem_max_" + std::to_string(getpid());
+  { std::ofstream(file) << "1234567\n"; }
+  const char* saved = std::getenv("LCM_DEFAULT_URL");
+  const std::string keep = saved ? saved : "";
+  unsetenv("LCM_DEFAULT_URL");
+  EXPECT_EQ(transport::bus_url("", file), "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=1234567");
+  EXPECT_EQ(transport::bus_url("udpm://239.255.76.68:7668", file),
+            "udpm://239.255.76.68:7668?recv_buf_size=1234567");
+  setenv("LCM_DEFAULT_URL", "udpm://239.255.76.69:7669?ttl=1", 1);
+  EXPECT_EQ(transport::bus_url("", file), "udpm://239.255.76.69:7669?ttl=1&recv_buf_size=1234567");
+  // The user's own buffer size and other providers are left alone.
+  EXPECT_EQ(transport::bus_url("udpm://239.255.76.68:7668?recv_buf_size=99", file),
+            "udpm://239.255.76.68:7668?recv_buf_size=99");
+  EXPECT_EQ(transport::bus_url("file:///tmp/x.lcmlog?mode=r", file), "file:///tmp/x.lcmlog?mode=r");
+  if (saved)
+    setenv("LCM_DEFAULT_URL", keep.c_str(), 1);
+  else
+    unsetenv("LCM_DEFAULT_URL");
+  {
+    std::ofstream(file) << "1000000000\n";  // capped at 64 MiB
+  }
+  EXPECT_EQ(transport::bus_url("udpm://239.255.76.68:7668", file),
+            "udpm://239.255.76.68:7668?recv_buf_size=67108864");
+  std::remove(file.c_str());  // unreadable: 4 MiB
+  EXPECT_EQ(transport::bus_url("udpm://239.255.76.68:7668", file),
+            "udpm://239.255.76.68:7668?recv_buf_size=4194304");
 }
