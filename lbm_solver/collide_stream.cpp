@@ -93,9 +93,10 @@ bool mixed_cells(Grid<T>& g, int j, int k, int x0, int x1, const Kernel<T, Op>& 
 // (no read for ownership of next: 240 B per double update instead of 360). A vector that
 // holds partially saturated cells runs the solid collision on all its lanes (psm_vector) in
 // double precision; in single precision it is stored normally and its covered cells are
-// redone one by one from its lanes. The last nx mod W cells go cell by cell,
-// into a cache line no streamed store touches (a line written both ways is flushed and
-// re-read, which costs more than the streaming saves).
+// redone one by one from its lanes (with AVX2 its line's other half may be streamed: slower,
+// same result). The last nx mod W cells go cell by cell, into a cache line no streamed store
+// touches (a line written both ways is flushed and re-read, which costs more than the
+// streaming saves).
 template <class V, class T, class Op, bool Forced, bool HasSolid>
 [[gnu::always_inline]] inline bool simd_row(Grid<T>& g, int j, int k, const Op& op,
                                             const Kernel<T, Op>& r, const Solids& solids) {
@@ -115,8 +116,17 @@ template <class V, class T, class Op, bool Forced, bool HasSolid>
   }
   constexpr unsigned kAll = (1u << W) - 1;
   unsigned ok = kAll;
-  const int whole = g.nx / W * W;
+  // Vectors past the row's last whole cache line (with AVX2 a line holds two) share it with
+  // the cell-by-cell tail, so they are stored normally.
+  const int whole = g.nx / W * W, streamed = g.nx / Grid<T>::kLead * Grid<T>::kLead;
   for (int x = 0; x < whole; x += W) {
+    const bool nt = x < streamed;
+    auto put = [&](int q, V v) __attribute__((always_inline)) {
+      if (nt)
+        stream(dst[q] + x, v);
+      else
+        v.store(dst[q] + x);
+    };
     V fi[kQ], delta[kQ], rho, m[3], u[3];
     PF_UNROLL for (int q = 0; q < kQ; ++q) fi[q] = V::load(src[q] + x);
     PF_UNROLL for (int q = 0; q < kQ; ++q) __builtin_prefetch(src[q] + x + kAhead);
@@ -129,14 +139,14 @@ template <class V, class T, class Op, bool Forced, bool HasSolid>
     if constexpr (HasSolid)
       for (int l = 0; l < W; ++l) covered |= solids.cov.slot[c0 + x + l] >= 0;
     if (!covered) {
-      PF_UNROLL for (int q = 0; q < kQ; ++q) stream(dst[q] + x, fi[q] + delta[q]);
+      PF_UNROLL for (int q = 0; q < kQ; ++q) put(q, fi[q] + delta[q]);
       continue;
     }
     if constexpr (std::is_same_v<T, double>) {
       V out[kQ];
       psm_vector<W>(fi, delta, rho, c0 + x, x, j, k, solids.cov, solids.p, solids.tau,
                     solids.loads.data(), out);
-      PF_UNROLL for (int q = 0; q < kQ; ++q) stream(dst[q] + x, out[q]);
+      PF_UNROLL for (int q = 0; q < kQ; ++q) put(q, out[q]);
       continue;
     }
     PF_UNROLL for (int q = 0; q < kQ; ++q)(fi[q] + delta[q]).store(dst[q] + x);
