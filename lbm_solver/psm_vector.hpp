@@ -23,37 +23,41 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
   using V = Simd<double, W>;
   std::uint32_t first[W];
   int n_links[W], rounds = 0;
-  double gamma_sum[W], b_total[W], fluid_share[W];
+  double gamma_sum[W], gamma_capped[W];
   for (int l = 0; l < W; ++l) {
     const std::int32_t s = cov.slot[c0 + l];
     n_links[l] = s < 0 ? 0 : static_cast<int>(cov.begin[s + 1] - cov.begin[s]);
     first[l] = s < 0 ? 0 : cov.begin[s];
     gamma_sum[l] = 0.0;
     for (int n = 0; n < n_links[l]; ++n) gamma_sum[l] += cov.links[first[l] + n].gamma;
-    b_total[l] = n_links[l] ? psm_weight(std::min(1.0, gamma_sum[l]), tau) : 0.0;
-    fluid_share[l] = 1.0 - b_total[l];
+    gamma_capped[l] = std::min(1.0, gamma_sum[l]);
     rounds = std::max(rounds, n_links[l]);
   }
-  const V share = V::load(fluid_share);
+  // psm_weight on all lanes at once (0 where a lane has no link, as B(0) = 0).
+  const V gamma = V::load(gamma_capped), t = V(tau - 0.5);
+  const V b_total = gamma * t / ((V(1.0) - gamma) + t), share = V(1.0) - b_total;
   PF_UNROLL for (int q = 0; q < kQ; ++q) out[q] = fi[q] + share * delta[q];
   for (int n = 0; n < rounds; ++n) {
     bool has[W];
-    double b[W], vs[3][W], centre[W][3];
+    double link_gamma[W], sum[W], vs[3][W], centre[W][3];
     for (int l = 0; l < W; ++l) {
       has[l] = n < n_links[l];
       centre[l][0] = i0 + l + 0.5;
       centre[l][1] = j + 0.5;
       centre[l][2] = k + 0.5;
       double v[3] = {0.0, 0.0, 0.0};
-      b[l] = 0.0;
+      link_gamma[l] = 0.0;  // b = 0 where the lane has no n-th link
+      sum[l] = 1.0;
       if (has[l]) {
         const Link& link = cov.links[first[l] + n];
         link_solid_velocity(link, p, centre[l], v);
-        b[l] = b_total[l] * link.gamma / gamma_sum[l];
+        link_gamma[l] = link.gamma;
+        sum[l] = gamma_sum[l];
       }
       for (int a = 0; a < 3; ++a) vs[a][l] = v[a];
     }
-    const V bv = V::load(b), u[3] = {V::load(vs[0]), V::load(vs[1]), V::load(vs[2])};
+    const V bv = b_total * V::load(link_gamma) / V::load(sum);
+    const V u[3] = {V::load(vs[0]), V::load(vs[1]), V::load(vs[2])};
     const V uu = dot(u, u);
     V feq_s[kQ], mom[3] = {V(0.0), V(0.0), V(0.0)};
     PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, e_dot(q, u), uu);
