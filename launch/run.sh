@@ -139,7 +139,9 @@ stop_all() {
 trap 'echo "run.sh: interrupted, stopping all processes" >&2; stop_all; exit 130' INT TERM
 
 if [ "$record" -eq 1 ]; then
-  lcm-logger -f ${url:+-l "$url"} "$out/messages.lcmlog" >"$out/logger.log" 2>&1 &
+  # Dies with run.sh, even when run.sh is killed outright.
+  setpriv --pdeathsig TERM lcm-logger -f ${url:+-l "$url"} "$out/messages.lcmlog" \
+    >"$out/logger.log" 2>&1 &
   logger_pid=$!
   sleep 0.3  # subscribed before the first message
 fi

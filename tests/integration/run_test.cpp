@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -260,4 +261,41 @@ TEST(Run, TenThousandSpheresCrossTheBusEveryStep) {
   std::size_t loaded = 0;
   for (hsize_t p = 0; p < dims[1]; ++p) loaded += f[3 * ((dims[0] - 1) * dims[1] + p) + 2] != 0.0;
   EXPECT_EQ(loaded, dims[1]);
+}
+
+namespace {
+// Pid of a process whose command line holds every one of these words, or 0.
+int process_with(const std::vector<std::string>& words) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = slurp(e.path().string() + "/cmdline");
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    bool all = true;
+    for (const auto& w : words) all = all && cmd.find(w) != std::string::npos;
+    if (all) return std::stoi(name);
+  }
+  return 0;
+}
+}  // namespace
+
+TEST(Run, KilledRunShTakesItsMessageRecorderWithIt) {
+  const std::string out = fresh_out_dir("kill_recording");
+  const int run = start_scene(kLong, out, {"--record"});
+  ASSERT_GT(solver_pid(out, "coupler"), 0);
+  const std::vector<std::string> logger{"lcm-logger", out + "/messages.lcmlog"};
+  int recorder = 0;
+  for (int i = 0; i < 100 && !recorder; ++i) {
+    recorder = process_with(logger);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GT(recorder, 0);
+  ASSERT_EQ(kill(run, SIGKILL), 0);
+  wait_run(run, out);
+  bool gone = false;
+  for (int i = 0; i < 100 && !gone; ++i) {
+    gone = kill(recorder, 0) != 0 || process_with(logger) == 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_TRUE(gone) << "lcm-logger " << recorder << " outlived run.sh";
 }
