@@ -138,6 +138,22 @@ stop_all() {
 }
 trap 'echo "run.sh: interrupted, stopping all processes" >&2; stop_all; exit 130' INT TERM
 
+# The coupler was killed (exit status 128 + signal): it could not name itself or write its
+# summary, so this does, with the last step its log reported.
+coupler_died() {
+  local sig=$(($1 - 128)) name last
+  name=$(kill -l "$sig" 2>/dev/null || echo "$sig")
+  last=$(grep -o '^step [0-9]*' "$out/coupler.log" 2>/dev/null | tail -1 | cut -d' ' -f2)
+  local why="coupler process died (signal $name); last step reported: ${last:-none}"
+  echo "run.sh: $why (log: $out/coupler.log)" >&2
+  [ -s "$out/summary.json" ] && return
+  local file=${scene//\\/\\\\}
+  file=${file//\"/\\\"}
+  printf '{\n  "status": "failed",\n  "error": "%s",\n  "scene": "%s",\n  "steps_completed": %s\n}\n' \
+    "$why" "$file" "${last:-0}" >"$out/summary.json.part" &&
+    mv "$out/summary.json.part" "$out/summary.json"
+}
+
 if [ "$record" -eq 1 ]; then
   # Dies with run.sh, even when run.sh is killed outright.
   setpriv --pdeathsig TERM lcm-logger -f ${url:+-l "$url"} "$out/messages.lcmlog" \
@@ -164,6 +180,10 @@ while true; do
   unset "pids[$role]"
   if [ "$role" = coupler ]; then
     status=$rc
+    if [ $rc -gt 128 ]; then
+      coupler_died "$rc"
+      status=1
+    fi
     [ $rc -eq 0 ] || break
   elif [ $rc -ne 0 ]; then
     echo "run.sh: $role process exited with status $rc (log: $out/$role.log)" >&2

@@ -299,3 +299,23 @@ TEST(Run, KilledRunShTakesItsMessageRecorderWithIt) {
   }
   EXPECT_TRUE(gone) << "lcm-logger " << recorder << " outlived run.sh";
 }
+
+TEST(Run, KilledCouplerIsNamedAndLeavesASummary) {
+  const std::string out = fresh_out_dir("kill_coupler");
+  const int run = start_scene(kLong, out);
+  const int coupler = solver_pid(out, "coupler");
+  const int solid = solver_pid(out, "solid");
+  ASSERT_GT(coupler, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(kill(coupler, SIGKILL), 0);
+  const RunResult r = wait_run(run, out);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_LT(r.seconds, 10.0);
+  EXPECT_TRUE(std::regex_search(
+      r.output, std::regex("coupler process died \\(signal KILL\\); last step reported: [0-9]+")))
+      << r.output;
+  const std::string summary = slurp(out + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("coupler process died"), std::string::npos) << summary;
+  EXPECT_NE(kill(solid, 0), 0) << "the solid survived";
+}
