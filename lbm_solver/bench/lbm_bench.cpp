@@ -68,8 +68,13 @@ std::vector<ParticleMotion> sphere_array(int nx, int ny, int nz) {
   return p;
 }
 
-void run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, Triad& triad) {
-  const double triad_gbs = triad.best_gbs();
+struct Result {
+  double mlups, mean, gbs, triad, ratio, step, covered;  // covered: fraction of cells
+};
+
+Result run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, Triad& triad) {
+  Result out{};
+  out.triad = triad.best_gbs();
   omp_set_num_threads(threads);
   ModelSetup s;
   s.cells = {nx, ny, nz};
@@ -78,11 +83,10 @@ void run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, Tri
   s.single_precision = c.single;
   for (auto& f : s.boundaries.faces) f = Periodic{};
   auto m = make_model(s);
-  std::size_t covered = 0;
+  const double cells = static_cast<double>(nx) * ny * nz;
   if (c.solids) {
-    const auto p = sphere_array(nx, ny, nz);
-    m->set_particles(p);
-    covered = m->partially_saturated_cells();
+    m->set_particles(sphere_array(nx, ny, nz));
+    out.covered = m->partially_saturated_cells() / cells;
   }
   std::vector<LinkLoad> loads;
   const std::size_t n_particles = c.solids ? sphere_array(nx, ny, nz).size() : 0;
@@ -101,44 +105,70 @@ void run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, Tri
     t_update += t;
     best = std::min(best, t);
   }
-  const double cells = static_cast<double>(nx) * ny * nz;
-  const double mlups = cells / best / 1e6;
+  out.mlups = cells / best / 1e6;
+  out.mean = cells * steps / t_update / 1e6;
+  out.step = cells * steps / (t_update + t_boundaries) / 1e6;
   // Two-grid pull: read 15 values, write 15; the fluid rows store non-temporally, so the
   // target is not read first (the PSM rows still read it: their traffic is undercounted).
-  const double bytes = (c.single ? 4.0 : 8.0) * 15.0 * 2.0;
-  const double gbs = mlups * 1e6 * bytes / 1e9;
-  std::printf("%-22s %7d %8.1f %8.1f %9.1f %7.1f %7.0f%% %8.1f %8.1f%%\n", c.name.c_str(), threads,
-              mlups, cells * steps / t_update / 1e6, gbs, triad_gbs, 100.0 * gbs / triad_gbs,
-              cells * steps / (t_update + t_boundaries) / 1e6, 100.0 * covered / cells);
+  out.gbs = out.mlups * 1e6 * (c.single ? 4.0 : 8.0) * 15.0 * 2.0 / 1e9;
+  out.ratio = out.gbs / out.triad;
+  return out;
+}
+
+// The repetition with the median share of the triad, and the range of that share.
+void print(const Case& c, int threads, std::vector<Result> r) {
+  std::sort(r.begin(), r.end(), [](const Result& a, const Result& b) { return a.ratio < b.ratio; });
+  const Result& m = r[r.size() / 2];
+  std::printf("%-22s %7d %8.1f %8.1f %9.1f %7.1f %7.0f%% %5.0f-%.0f%% %8.1f %8.1f%%\n",
+              c.name.c_str(), threads, m.mlups, m.mean, m.gbs, m.triad, 100.0 * m.ratio,
+              100.0 * r.front().ratio, 100.0 * r.back().ratio, m.step, 100.0 * m.covered);
+}
+
+double median_mlups(std::vector<Result> r) {
+  std::sort(r.begin(), r.end(), [](const Result& a, const Result& b) { return a.mlups < b.mlups; });
+  return r[r.size() / 2].mlups;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int nx = 128, ny = 128, nz = 64, steps = 40;
+  int nx = 128, ny = 128, nz = 64, steps = 40, repeats = 3;
   if (argc >= 4) {
     nx = std::atoi(argv[1]);
     ny = std::atoi(argv[2]);
     nz = std::atoi(argv[3]);
   }
   if (argc >= 5) steps = std::atoi(argv[4]);
-  const Case cases[] = {{"bgk double", Bgk{}, false, false},
-                        {"trt double", Trt{}, false, false},
-                        {"bgk single", Bgk{}, true, false},
-                        {"bgk double, 30% psm", Bgk{}, false, true},
-                        {"trt double, 30% psm", Trt{}, false, true}};
+  if (argc >= 6) repeats = std::atoi(argv[5]);
+  if (nx < 1 || ny < 1 || nz < 1 || steps < 1 || repeats < 1) {
+    std::fprintf(stderr, "usage: lbm_bench [nx ny nz] [steps] [repeats]  (all positive)\n");
+    return 2;
+  }
+  const std::vector<Case> cases = {{"bgk double", Bgk{}, false, false},
+                                   {"trt double", Trt{}, false, false},
+                                   {"bgk single", Bgk{}, true, false},
+                                   {"bgk double, 30% psm", Bgk{}, false, true},
+                                   {"trt double, 30% psm", Trt{}, false, true}};
   std::printf(
-      "lattice %d x %d x %d, %d steps, D3Q15; kernel traffic counted as 240 B/update "
-      "(double) or 120 B (single): two grids, pull, non-temporal stores\n"
+      "lattice %d x %d x %d, %d steps, %d repetitions, D3Q15; kernel traffic counted as 240 "
+      "B/update (double) or 120 B (single): two grids, pull, non-temporal stores\n"
       "MLUPS: the update (collide_stream) in its best step, mean: over all steps; GB/s: MLUPS x "
-      "traffic, against\nthe best of 6 STREAM-like triads (GB/s) run just before the case; step: "
-      "mean MLUPS with the periodic faces' ghost fill\n\n",
-      nx, ny, nz, steps);
-  std::printf("%-22s %7s %8s %8s %9s %7s %8s %8s %9s\n", "case", "threads", "MLUPS", "mean", "GB/s",
-              "triad", "of triad", "step", "PSM cells");
+      "traffic, against\nthe best of 6 STREAM-like triads (GB/s) run just before the case; each "
+      "line is the repetition with\nthe median share of the triad, then the range of the share; "
+      "step: mean MLUPS with the periodic faces' ghost fill\n\n",
+      nx, ny, nz, steps, repeats);
+  std::printf("%-22s %7s %8s %8s %9s %7s %8s %10s %8s %9s\n", "case", "threads", "MLUPS", "mean",
+              "GB/s", "triad", "of triad", "range", "step", "PSM cells");
   for (int threads : {1, 2}) {
     Triad triad(threads);
-    for (const Case& c : cases) run_case(c, nx, ny, nz, steps, threads, triad);
+    std::vector<std::vector<Result>> results(cases.size());
+    for (int rep = 0; rep < repeats; ++rep)  // interleaved, so that drift spreads over all cases
+      for (std::size_t c = 0; c < cases.size(); ++c)
+        results[c].push_back(run_case(cases[c], nx, ny, nz, steps, threads, triad));
+    for (std::size_t c = 0; c < cases.size(); ++c) print(cases[c], threads, results[c]);
+    std::printf(
+        "  BGK double with partially saturated cells: %.2f x the pure-fluid rate (medians)\n",
+        median_mlups(results[3]) / median_mlups(results[0]));
   }
   return 0;
 }
