@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds porefrac and runs its benchmarks (not part of the tests): the lattice update rate
 # against the memory bandwidth measured in the same run, and the DEM particle-step rate.
-# Run on an otherwise idle machine; extra arguments go to lbm_bench (nx ny nz steps).
+# Run on an otherwise idle machine; extra arguments go to lbm_bench (nx ny nz steps repeats).
 set -uo pipefail
 PF_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 PF_BUILD="${PF_BUILD:-$PF_ROOT/build}"
