@@ -6,7 +6,7 @@ Grid<T>::Grid(int nx_, int ny_, int nz_)
     : nx(nx_),
       ny(ny_),
       nz(nz_),
-      sx((nx_ + kLead + 1 + kLead - 1) / kLead * kLead),
+      sx((nx_ + kLead + 1 + kLead - 1) / kLead * kLead),  // nx + kLead + 1, rounded up
       sy(ny_ + 2),
       sz(nz_ + 2),
       cells(static_cast<std::size_t>(sx) * sy * sz),  // a multiple of kLead, as sx is

@@ -4,10 +4,10 @@
 // are never collided; boundary conditions fill the populations they send into the box.
 // Lattice coordinates: interior cell (i, j, k), 0-based, has its centre at (i+.5, j+.5, k+.5);
 // the box faces lie at 0 and n along each axis.
-// Each direction's plane starts on a 64-byte boundary (cells is rounded up to a multiple of
-// 64 bytes' worth of values) and every row's first interior cell does too (kLead - 1 unused
-// values precede the low ghost cell, and sx is a multiple of kLead): the kernel stores whole
-// aligned vectors non-temporally, and no cache line holds cells of two rows.
+// Each direction's plane starts on a 64-byte boundary and so does every row's first interior
+// cell: kLead - 1 unused values precede the low ghost cell, and sx (hence cells) is a multiple
+// of kLead. The kernel stores whole aligned vectors non-temporally, and no cache line holds
+// cells of two rows.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -53,10 +53,13 @@ Collision read_collision(const TableReader& t) {
   return chosen;
 }
 
-// Populations of two grids with ghost layers, plus coverage and output work per cell.
+// Populations of two grids with ghost layers and rows padded to cache lines (see Grid), plus
+// coverage and output work per cell.
 void check_memory(const TableReader& t, const FluidSpec& f) {
-  const double cells = (f.cells[0] + 2.0) * (f.cells[1] + 2.0) * (f.cells[2] + 2.0);
-  const double bytes = cells * (2.0 * kQ * (f.precision == "single" ? 4.0 : 8.0) + 64.0);
+  const double value = f.precision == "single" ? 4.0 : 8.0, lead = 64.0 / value;
+  const double row = std::ceil((f.cells[0] + lead + 1.0) / lead) * lead;
+  const double cells = row * (f.cells[1] + 2.0) * (f.cells[2] + 2.0);
+  const double bytes = cells * (2.0 * kQ * value + 64.0);
   const double have = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
   constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
   if (have > 0.0 && bytes > have) {
