@@ -29,6 +29,19 @@ inline void link_solid_velocity(const Link& link, const std::vector<ParticleMoti
   vs[2] = m.v[2] + m.w[0] * r[1] - m.w[1] * r[0];
 }
 
+// A moving link's load from the momentum mom the fluid gained there: force -mom at the cell
+// centre, torque about the particle's centre.
+template <class Load>
+inline void set_link_load(const double mom[3], const ParticleMotion& m, const double centre[3],
+                          Load& L) {
+  double r[3];
+  for (int a = 0; a < 3; ++a) r[a] = centre[a] - m.x[a];
+  for (int a = 0; a < 3; ++a) L.force[a] = -mom[a];
+  L.torque[0] = r[1] * L.force[2] - r[2] * L.force[1];
+  L.torque[1] = r[2] * L.force[0] - r[0] * L.force[2];
+  L.torque[2] = r[0] * L.force[1] - r[1] * L.force[0];
+}
+
 template <class T, class Load>
 inline void psm_cell(const T* fi, const T* delta, T rho, double tau, const Link* links,
                      std::size_t n_links, const std::vector<ParticleMotion>& p,
@@ -52,15 +65,7 @@ inline void psm_cell(const T* fi, const T* delta, T rho, double tau, const Link*
       if (moving)
         for (int a = 0; a < 3; ++a) mom[a] += omega_s * kE[q][a];
     }
-    if (!moving) continue;
-    const ParticleMotion& m = p[links[l].particle];
-    double r[3];
-    for (int a = 0; a < 3; ++a) r[a] = centre[a] - m.x[a];
-    Load& L = loads[l];
-    for (int a = 0; a < 3; ++a) L.force[a] = -mom[a];
-    L.torque[0] = r[1] * L.force[2] - r[2] * L.force[1];
-    L.torque[1] = r[2] * L.force[0] - r[0] * L.force[2];
-    L.torque[2] = r[0] * L.force[1] - r[1] * L.force[0];
+    if (moving) set_link_load(mom, p[links[l].particle], centre, loads[l]);
   }
 }
 

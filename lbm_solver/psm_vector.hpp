@@ -37,14 +37,17 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
   const V gamma = V::load(gamma_capped), t = V(tau - 0.5);
   const V b_total = gamma * t / ((V(1.0) - gamma) + t), share = V(1.0) - b_total;
   PF_UNROLL for (int q = 0; q < kQ; ++q) out[q] = fi[q] + share * delta[q];
+  double centre[W][3];
+  for (int l = 0; l < W; ++l) {
+    centre[l][0] = i0 + l + 0.5;
+    centre[l][1] = j + 0.5;
+    centre[l][2] = k + 0.5;
+  }
   for (int n = 0; n < rounds; ++n) {
     bool has[W];
-    double link_gamma[W], sum[W], vs[3][W], centre[W][3];
+    double link_gamma[W], sum[W], vs[3][W];
     for (int l = 0; l < W; ++l) {
       has[l] = n < n_links[l];
-      centre[l][0] = i0 + l + 0.5;
-      centre[l][1] = j + 0.5;
-      centre[l][2] = k + 0.5;
       double v[3] = {0.0, 0.0, 0.0};
       link_gamma[l] = 0.0;  // b = 0 where the lane has no n-th link
       sum[l] = 1.0;
@@ -74,13 +77,8 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
       const std::uint32_t at = first[l] + n;
       const std::int32_t particle = cov.links[at].particle;
       if (particle < 0) continue;  // a static solid's load goes nowhere
-      double r[3];
-      for (int a = 0; a < 3; ++a) r[a] = centre[l][a] - p[particle].x[a];
-      LinkLoad& L = loads[at];
-      for (int a = 0; a < 3; ++a) L.force[a] = -m[a][l];
-      L.torque[0] = r[1] * L.force[2] - r[2] * L.force[1];
-      L.torque[1] = r[2] * L.force[0] - r[0] * L.force[2];
-      L.torque[2] = r[0] * L.force[1] - r[1] * L.force[0];
+      const double lane_mom[3] = {m[0][l], m[1][l], m[2][l]};
+      set_link_load(lane_mom, p[particle], centre[l], loads[at]);
     }
   }
 }

@@ -31,10 +31,11 @@ std::string bus_url(const std::string& url, const std::string& rmem_max_file) {
 
 Endpoint::Endpoint(const EndpointOptions& options)
     : options_(options),
-      lcm_(bus_url(options.url)),
+      url_(bus_url(options.url)),
+      lcm_(url_),
       faults_(options.drop_fraction, options.drop_seed) {
   if (!lcm_.good())
-    throw std::runtime_error("cannot open LCM (url '" + bus_url(options.url) +
+    throw std::runtime_error("cannot open LCM (url '" + url_ +
                              "'); is there a multicast route on loopback?");
   listen<porefrac::resend_t>(channel::kResend);
 }

@@ -191,6 +191,7 @@ class Endpoint {
                           const std::function<bool()>& give_up);
 
   EndpointOptions options_;
+  std::string url_;  // bus_url(options_.url)
   lcm::LCM lcm_;
   FaultInjector faults_;
   Counters counters_;
