@@ -4,3 +4,6 @@ target_link_libraries(porefrac_coupler_lib PUBLIC porefrac_transport porefrac_ru
 
 add_executable(porefrac_coupler main.cpp)
 target_link_libraries(porefrac_coupler PRIVATE porefrac_coupler_lib)
+
+add_executable(porefrac_replay replay_main.cpp replay.cpp)
+target_link_libraries(porefrac_replay PRIVATE porefrac_transport)

@@ -107,7 +107,6 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     ep.listen<porefrac::shapes_t>(transport::channel::kShapes);
     ep.listen<porefrac::bonds_t>(transport::channel::kBonds);
   }
-  std::cout << "fluid: listening" << std::endl;  // launch/replay.sh waits for this line
   porefrac::shapes_t shapes{};
   if (scene.has_solid)
     shapes =

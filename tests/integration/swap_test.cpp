@@ -77,17 +77,48 @@ TEST(Swap, SceneSolverCanBeOverriddenAndIsChecked) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+namespace {
+// launch/replay.sh REC --out OUT [EXTRA]; returns its status and leaves its output in
+// OUT.replay.log.
+int replay(const std::string& rec, const std::string& out, const std::string& extra = "") {
+  const std::string cmd = "PF_BUILD=" + std::string(PF_BUILD) + " " +
+                          root_path("launch/replay.sh") + " " + rec + " --out " + out + " " +
+                          extra + " > " + out + ".replay.log 2>&1";
+  return WEXITSTATUS(std::system(cmd.c_str()));
+}
+}  // namespace
+
+// The replay is in lock step (STEP n+1 after the fluid's DONE n) and answers resends, so a fluid
+// that loses a third of what it receives still computes the recorded run bit for bit.
 TEST(Swap, ReplayedSolidSideGivesBitIdenticalFluidOutput) {
-  const std::string rec = fresh_out_dir("recorded"), rep = fresh_out_dir("replayed");
+  const std::string rec = fresh_out_dir("recorded"), rep = fresh_out_dir("replayed"),
+                    lossy = fresh_out_dir("replayed_lossy");
   const RunResult r = run_scene(root_path("tests/scenes/small_sphere.toml"), rec, {"--record"});
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_TRUE(fs::exists(rec + "/messages.lcmlog"));
-  const std::string cmd = "PF_BUILD=" + std::string(PF_BUILD) + " " +
-                          root_path("launch/replay.sh") + " " + rec + " --out " + rep + " > " +
-                          rep + ".replay.log 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(rep + ".replay.log");
-  for (const char* file : {"fluid_000000.h5", "fluid_000200.h5", "fluid_000300.h5"})
+  ASSERT_EQ(replay(rec, rep), 0) << slurp(rep + ".replay.log");
+  ASSERT_EQ(replay(rec, lossy, "--fault-drop 0.3"), 0) << slurp(lossy + ".replay.log");
+  EXPECT_NE(slurp(rep + "/replay.log").find("replay: released steps 0 to 301; the fluid dropped 0"),
+            std::string::npos)
+      << slurp(rep + "/replay.log");
+  EXPECT_EQ(slurp(lossy + "/replay.log").find("the fluid dropped 0 "), std::string::npos)
+      << slurp(lossy + "/replay.log");
+  for (const char* file : {"fluid_000000.h5", "fluid_000200.h5", "fluid_000300.h5"}) {
     EXPECT_EQ(slurp(rec + "/" + file), slurp(rep + "/" + file)) << file;
+    EXPECT_EQ(slurp(rec + "/" + file), slurp(lossy + "/" + file)) << file;
+  }
+}
+
+TEST(Swap, ReplayOfALogThatIsNotOneIsRefused) {
+  const std::string rec = fresh_out_dir("not_a_log"), rep = fresh_out_dir("not_a_log_replay");
+  fs::create_directories(rec);
+  std::ofstream(rec + "/summary.json")
+      << "{\n  \"scene\": \"" << root_path("tests/scenes/small_sphere.toml")
+      << "\",\n  \"run_id\": 7,\n}\n";
+  std::ofstream(rec + "/messages.lcmlog") << "not an LCM log\n";
+  EXPECT_EQ(replay(rec, rep), 1);
+  EXPECT_NE(slurp(rep + ".replay.log").find("replay stopped (status 2)"), std::string::npos)
+      << slurp(rep + ".replay.log");
 }
 
 TEST(Swap, SolidRunawayIsReportedWithParticleAndStep) {
