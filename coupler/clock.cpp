@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 namespace porefrac::coupler {
 namespace ch = transport::channel;
@@ -18,8 +19,9 @@ double now_s() {
 LockStepClock::LockStepClock(const scene::RunScene& scene, const process::ProcessOptions& options)
     : scene_(scene),
       options_(options),
-      stall_timeout_(options.stall_timeout > 0 ? options.stall_timeout : scene.run.stall_timeout),
+      live_(transport::liveness(options, scene.run)),
       ep_({options.lcm_url, options.run_id, "coupler", options.fault_drop, scene.run.seed * 2 + 3}),
+      heartbeat_(ep_.url(), options.run_id, "coupler", scene.roles()),
       failures_(options.out + "/failures.h5") {
   for (const auto& role : scene_.roles()) {
     ep_.listen<porefrac::hello_t>(ch::hello(role));
@@ -29,14 +31,20 @@ LockStepClock::LockStepClock(const scene::RunScene& scene, const process::Proces
 }
 
 void LockStepClock::await_hellos() {
-  const double timeout = std::max(30.0, stall_timeout_);
+  // A solver may take long to set up (a large lattice, a mesh) while it beats.
+  const double t0 = now_s();
   for (const auto& role : scene_.roles()) {
     porefrac::hello_t h;
+    std::string trouble;
     try {
-      h = ep_.await<porefrac::hello_t>(ch::hello(role), ch::kOnce, timeout);
+      h = ep_.await<porefrac::hello_t>(
+          ch::hello(role), ch::kOnce, std::numeric_limits<double>::infinity(), [&] {
+            trouble =
+                transport::peer_silence(heartbeat_, role, live_.heartbeat_timeout, now_s() - t0);
+            return !trouble.empty();
+          });
     } catch (const transport::AwaitFailed&) {
-      throw PeerFailure(role + " process did not start within " +
-                        std::to_string(static_cast<int>(timeout)) + " s");
+      throw PeerFailure(role + " process " + trouble + ", before it was ready for step 0");
     }
     peers_[role] = Peer{role, h.executable, h.host, h.pid};
     effects_[role] = h.effects;
@@ -76,14 +84,15 @@ void LockStepClock::gather_done(std::int64_t n, double timeout_s) {
       }
     }
     if (pending.empty()) return;
+    const double waited = now_s() - t0;
     for (const auto& role : pending) {
       const Peer& p = peers_[role];
       if (!peer_alive(p))
         throw PeerFailure(role + " process (" + p.executable + ", pid " + std::to_string(p.pid) +
                           ") died");
+      check_heartbeat(role, n, waited);
     }
-    const double waited = now_s() - t0;
-    if (waited > timeout_s) {
+    if (timeout_s > 0 && waited > timeout_s) {
       const Peer& p = peers_[stuck_peer(pending)];
       char limit[32];
       std::snprintf(limit, sizeof limit, "%g", timeout_s);
@@ -100,13 +109,29 @@ void LockStepClock::gather_done(std::int64_t n, double timeout_s) {
   }
 }
 
+void LockStepClock::check_heartbeat(const std::string& role, std::int64_t n,
+                                    double waited_s) const {
+  const std::string trouble =
+      transport::peer_silence(heartbeat_, role, live_.heartbeat_timeout, waited_s);
+  if (trouble.empty()) return;
+  const Peer& p = peers_.at(role);
+  throw PeerFailure(role + " process (" + p.executable + ", pid " + std::to_string(p.pid) + ") " +
+                    trouble + ", waiting for its DONE of step " + std::to_string(n));
+}
+
 void LockStepClock::collect_failures(std::int64_t n) {
   auto it = last_done_.find("solid");
   if (it == last_done_.end() || it->second.n_failures == 0) return;
   const std::int32_t announced = it->second.n_failures;
   porefrac::failure_t f;
+  const double t0 = now_s(), limit = live_.stall_timeout > 0
+                                         ? live_.stall_timeout
+                                         : std::numeric_limits<double>::infinity();
   try {
-    f = ep_.await<porefrac::failure_t>(ch::kFailure, n, stall_timeout_);
+    f = ep_.await<porefrac::failure_t>(ch::kFailure, n, limit, [&] {
+      check_heartbeat("solid", n, now_s() - t0);
+      return false;
+    });
   } catch (const transport::AwaitFailed&) {
     throw PeerFailure("solid process announced bond failures for step " + std::to_string(n) +
                       " but never sent them");
@@ -139,15 +164,16 @@ int LockStepClock::run() {
     wall_start_ = now_s();
     for (std::int64_t n = 0; n < scene_.run.steps; ++n) {
       release(n, porefrac::step_t::RUN);
-      gather_done(n, stall_timeout_);
+      gather_done(n, live_.stall_timeout);
       collect_failures(n);
       completed_ = n;
       report_progress(n + 1, n + 1 == scene_.run.steps);
     }
     release(scene_.run.steps, porefrac::step_t::FINISH);
-    gather_done(scene_.run.steps, stall_timeout_ + 30.0);  // final output may take a while
+    // The final output may take a while.
+    gather_done(scene_.run.steps, live_.stall_timeout > 0 ? live_.stall_timeout + 30.0 : 0.0);
     release(scene_.run.steps + 1, porefrac::step_t::FINISH);
-  } catch (const PeerFailure& e) {
+  } catch (const std::exception& e) {  // a peer failed, or this process cannot write its output
     porefrac::step_t abort;
     abort.run_id = ep_.run_id();
     abort.step = ch::kOnce;
@@ -160,7 +186,7 @@ int LockStepClock::run() {
     write_summary("failed", msg);
     return 1;
   }
-  write_summary("ok", "");
+  if (!write_summary("ok", "")) return 1;
   std::cout << "coupler: run complete, " << failures_.count() << " bond failures\n";
   return 0;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The coupler's lock-step clock: waits for every solver's HELLO, releases step n, waits until
-// each solver reports DONE n (asking for resends, watching for dead or hung peers), logs the
-// step's bond failures, and only then releases n+1.
+// each solver reports DONE n (asking for resends, watching for dead, silent or hung peers), logs
+// the step's bond failures, and only then releases n+1.
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -11,6 +11,7 @@
 #include "run/process_options.hpp"
 #include "run/run_scene.hpp"
 #include "transport/endpoint.hpp"
+#include "transport/heartbeat.hpp"
 #include "transport/process_endpoint.hpp"
 
 namespace porefrac::coupler {
@@ -29,16 +30,21 @@ class LockStepClock {
  private:
   void await_hellos();
   void release(std::int64_t n, std::int8_t command);
+  // timeout_s <= 0: no limit; the heartbeats find a peer that stopped.
   void gather_done(std::int64_t n, double timeout_s);
+  // Throws PeerFailure when the role's heartbeat says it stopped or left.
+  void check_heartbeat(const std::string& role, std::int64_t n, double waited_s) const;
   std::string stuck_peer(const std::vector<std::string>& pending);
   void collect_failures(std::int64_t n);
   void report_progress(std::int64_t n, bool force);
-  void write_summary(const std::string& status, const std::string& error) const;
+  // Writes summary.json (whole, or not at all); false, with a line on stderr, when it cannot.
+  bool write_summary(const std::string& status, const std::string& error) const;
 
   const scene::RunScene& scene_;
   process::ProcessOptions options_;
-  double stall_timeout_;
+  transport::Liveness live_;
   transport::Endpoint ep_;
+  transport::Heartbeat heartbeat_;
   FailureLog failures_;
   std::map<std::string, Peer> peers_;
   std::map<std::string, porefrac::done_t> last_done_;

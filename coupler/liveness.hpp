@@ -1,6 +1,6 @@
 #pragma once
 // Whether a peer process (known from its HELLO) is still alive. Only peers on this host can
-// be checked; remote peers count as alive and are caught by the stall timeout instead.
+// be checked; remote peers count as alive and are caught by their heartbeat instead.
 #include <string>
 
 namespace porefrac::coupler {

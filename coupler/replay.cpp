@@ -8,6 +8,7 @@
 
 #include "transport/channels.hpp"
 #include "transport/endpoint.hpp"
+#include "transport/heartbeat.hpp"
 
 namespace porefrac::coupler {
 namespace ch = transport::channel;
@@ -22,7 +23,9 @@ struct FluidFailed {
 class Replayer {
  public:
   explicit Replayer(const ReplayOptions& o)
-      : options_(o), ep_({o.lcm_url, o.run_id, "replay", 0.0, 1}) {
+      : options_(o),
+        ep_({o.lcm_url, o.run_id, "replay", 0.0, 1}),
+        heartbeat_(ep_.url(), o.run_id, "coupler", {"fluid"}) {
     ep_.listen<porefrac::hello_t>(ch::hello("fluid"));
     ep_.listen<porefrac::done_t>(ch::done("fluid"));
   }
@@ -94,6 +97,7 @@ class Replayer {
 
   ReplayOptions options_;
   transport::Endpoint ep_;
+  transport::Heartbeat heartbeat_;  // the fluid watches the coupler's: the replay beats for it
   std::map<std::string, std::int64_t> last_;
   std::int64_t released_ = kNothing;
   bool aborted_ = false;

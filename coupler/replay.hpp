@@ -3,7 +3,8 @@
 // BONDS and KINEMATICS from the messages.lcmlog of `launch/run.sh --record`) to a fluid process
 // in lock step: STEP 0 after the fluid's HELLO, STEP n+1 after its DONE n. So the replay keeps
 // pace with a fluid of any speed and answers its resend requests; a player at the recorded
-// wall-clock pace loses whatever arrives before the fluid listens, and nobody resends it.
+// wall-clock pace loses whatever arrives before the fluid listens, and nobody resends it. It
+// beats the coupler's heartbeat, which the fluid watches.
 #include <cstdint>
 #include <stdexcept>
 #include <string>

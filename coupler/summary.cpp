@@ -1,8 +1,11 @@
 // summary.json: what ran, for how long, and where the time went.
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include "clock.hpp"
@@ -28,7 +31,7 @@ std::string string_list(const std::vector<std::string>& v) {
 
 }  // namespace
 
-void LockStepClock::write_summary(const std::string& status, const std::string& error) const {
+bool LockStepClock::write_summary(const std::string& status, const std::string& error) const {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() -
       wall_start_;
@@ -64,9 +67,19 @@ void LockStepClock::write_summary(const std::string& status, const std::string& 
     j << "}";
   }
   j << "\n  }\n}\n";
-  const std::string path = options_.out + "/summary.json";
-  std::ofstream(path + ".part") << j.str();
-  std::rename((path + ".part").c_str(), path.c_str());
+  const std::string path = options_.out + "/summary.json", tmp = path + ".part";
+  errno = 0;
+  std::ofstream out(tmp);
+  out << j.str();
+  out.close();
+  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    std::remove(tmp.c_str());
+    std::cerr << "coupler: error: cannot write " << path
+              << (e != 0 ? std::string(": ") + std::strerror(e) : std::string()) << "\n";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace porefrac::coupler

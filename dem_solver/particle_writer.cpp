@@ -1,5 +1,7 @@
 #include "particle_writer.hpp"
 
+#include <iostream>
+
 #include "run/output_names.hpp"
 #include "run/xdmf.hpp"
 
@@ -42,6 +44,14 @@ void ParticleWriter::write(double t, const Bodies& b, const std::vector<Vec3>& h
   if (now - last_xdmf_ > 2.0) {
     write_xdmf();
     last_xdmf_ = now;
+  }
+}
+
+ParticleWriter::~ParticleWriter() {
+  try {
+    write_xdmf();
+  } catch (const std::exception& e) {
+    std::cerr << "solid: " << e.what() << "\n";
   }
 }
 

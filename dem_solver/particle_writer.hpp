@@ -18,7 +18,8 @@ class ParticleWriter {
   void write(double t, const Bodies& b, const std::vector<Vec3>& hydro_force);
   // Brings particles.xdmf up to date (also done at most every few seconds while writing).
   void write_xdmf();
-  ~ParticleWriter() { write_xdmf(); }
+  // Brings particles.xdmf up to date; a failure is reported, not thrown (a destructor).
+  ~ParticleWriter();
 
  private:
   std::string dir_;

@@ -74,8 +74,7 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
   std::cout << std::flush;
 
   transport::Endpoint ep(transport::process_endpoint(options, "solid", scene.run.seed));
-  transport::SolverSession session(ep, "solid",
-                                   transport::stall_timeout(options, scene.run.stall_timeout));
+  transport::SolverSession session(ep, "solid", transport::liveness(options, scene.run));
   const bool coupled = solid.effects.count(kHydrodynamics) > 0;
   const bool bonded = solid.effects.count(kCohesion) > 0;
   if (coupled) ep.listen<porefrac::hydro_t>(kHydro);
@@ -96,32 +95,38 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
   const double dt = scene.run.dt;
   std::vector<std::int32_t> broken;  // bonds broken during the previous step
   long total_breaks = 0;
-  for (std::int64_t n = 0;; ++n) {
-    const porefrac::step_t cmd = session.next_step(n);
-    if (cmd.command == porefrac::step_t::FINISH) {
-      if (n % scene.run.output_every != 0) writer.write(cmd.time, bodies, model.hydro.force);
-      writer.write_xdmf();
-      std::cout << "solid: " << total_breaks << " bonds broke\n";
-      for (const auto& e : model.effects)
-        if (const std::string line = e->report(); !line.empty()) std::cout << line << "\n";
-      session.finish(n, state_checksum(bodies));
-      return 0;
+  try {
+    for (std::int64_t n = 0;; ++n) {
+      const porefrac::step_t cmd = session.next_step(n);
+      if (cmd.command == porefrac::step_t::FINISH) {
+        if (n % scene.run.output_every != 0) writer.write(cmd.time, bodies, model.hydro.force);
+        writer.write_xdmf();
+        std::cout << "solid: " << total_breaks << " bonds broke\n";
+        for (const auto& e : model.effects)
+          if (const std::string line = e->report(); !line.empty()) std::cout << line << "\n";
+        session.finish(n, state_checksum(bodies));
+        return 0;
+      }
+      ep.publish(kKinematics, make_kinematics(ep.run_id(), n, bodies, broken));
+      if (coupled) read_hydro(session.await<porefrac::hydro_t>(kHydro, n), bodies, model.hydro);
+      advance(model, cmd.time, dt, solid.substeps);
+      if (auto where = find_blowup(bodies, scene.domain.size); !where.empty())
+        session.blowup(n, where + " at step " + std::to_string(n));
+      if ((n + 1) % scene.run.output_every == 0)
+        writer.write(cmd.time + dt, bodies, model.hydro.force);
+      broken.clear();
+      const auto events = std::move(model.bonds.events);
+      model.bonds.events.clear();
+      for (const auto& e : events) broken.push_back(e.bond);
+      total_breaks += static_cast<long>(events.size());
+      if (!events.empty())
+        ep.publish(transport::channel::kFailure, make_failures(ep.run_id(), n, events));
+      session.done(n, state_checksum(bodies), static_cast<std::int32_t>(events.size()));
     }
-    ep.publish(kKinematics, make_kinematics(ep.run_id(), n, bodies, broken));
-    if (coupled) read_hydro(session.await<porefrac::hydro_t>(kHydro, n), bodies, model.hydro);
-    advance(model, cmd.time, dt, solid.substeps);
-    if (auto where = find_blowup(bodies, scene.domain.size); !where.empty())
-      session.blowup(n, where + " at step " + std::to_string(n));
-    if ((n + 1) % scene.run.output_every == 0)
-      writer.write(cmd.time + dt, bodies, model.hydro.force);
-    broken.clear();
-    const auto events = std::move(model.bonds.events);
-    model.bonds.events.clear();
-    for (const auto& e : events) broken.push_back(e.bond);
-    total_breaks += static_cast<long>(events.size());
-    if (!events.empty())
-      ep.publish(transport::channel::kFailure, make_failures(ep.run_id(), n, events));
-    session.done(n, state_checksum(bodies), static_cast<std::int32_t>(events.size()));
+  } catch (const process::RunAborted&) {
+    throw;
+  } catch (const std::exception& e) {  // an output that cannot be written
+    session.fail(e.what());
   }
 }
 

@@ -19,7 +19,8 @@ fi
 mkdir -p "$out"
 closed_scene="$out/closed_scene.toml"
 sed 's/^\[fluid.lattice\]/[fluid.lattice]\nopen_broken_channels = false/' "$scene" >"$closed_scene"
-"$here/run.sh" "$scene" --out "$out/open" "$@"
-"$here/run.sh" "$closed_scene" --out "$out/closed" "$@"
+# OUT/open and OUT/closed are this script's own: a rerun replaces their runs.
+"$here/run.sh" "$scene" --out "$out/open" --force "$@"
+"$here/run.sh" "$closed_scene" --out "$out/closed" --force "$@"
 /usr/bin/python3 "$here/plot_hydrofrac.py" "$out/open" --compare "$out/closed"
 echo "hydrofrac_fig7: $out/open/plots/probe_pressure.png"

@@ -11,10 +11,15 @@ usage() {
   cat <<'TXT'
 usage: launch/run.sh [SCENE.toml] [--out DIR] [options]
   SCENE.toml            scene to run (default: launch/scenes/settling_sphere.toml)
-  --out DIR             output folder (default: out/<scene name>); must be empty or a previous run
+  --out DIR             output folder (default: out/<scene name>); must be new or empty, unless
+                        --force is given (the default folder's previous run is replaced)
+  --force               replace the previous run in DIR: only the files a run writes are
+                        removed; files of your own stay
   --fault-drop P        every process discards fraction P of the messages it receives
   --threads N           threads of each solver (default 2)
   --stall-timeout S     seconds a solver may take for one step before it counts as hung
+                        (default: the scene's run.stall_timeout, no limit; heartbeats find
+                        stopped processes within run.heartbeat_timeout)
   --lcm-url URL         use this LCM URL and the host network (runs across machines)
   --solid EXE           solid solver executable (default: the scene's run.solid_solver,
                         porefrac_dem; porefrac_prescribed moves particles on a set path)
@@ -27,7 +32,7 @@ Exit status: 0 success, 2 bad input (nothing written), 1 runtime failure.
 TXT
 }
 
-scene="" out="" drop=0 threads=2 stall="" url="" build=1 record=0
+scene="" out="" drop=0 threads=2 stall="" url="" build=1 record=0 force=0
 solid_exe="" fluid_exe=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -40,6 +45,7 @@ while [ $# -gt 0 ]; do
     --fluid) fluid_exe="${2:?--fluid needs a value}"; shift 2 ;;
     --no-build) build=0; shift ;;
     --record) record=1; shift ;;
+    --force) force=1; shift ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "run.sh: unknown option $1" >&2; usage >&2; exit 2 ;;
     *) [ -z "$scene" ] || { echo "run.sh: more than one scene given" >&2; exit 2; }
@@ -49,7 +55,21 @@ done
 scene="${scene:-$PF_ROOT/launch/scenes/settling_sphere.toml}"
 [ -f "$scene" ] || { echo "error: scene file '$scene' not found" >&2; exit 2; }
 scene="$(cd "$(dirname "$scene")" && pwd)/$(basename "$scene")"
+given_out="$out"
 out="${out:-$PF_ROOT/out/$(basename "$scene" .toml)}"
+
+# Nothing in an existing folder is mixed with, overwritten or removed without --force.
+[ ! -e "$out" ] || [ -d "$out" ] || { echo "error: --out $out is not a folder" >&2; exit 2; }
+if [ -z "${PF_INSIDE_NETNS:-}" ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ] && [ $force -eq 0 ]; then
+  if [ -z "$given_out" ] && { [ -f "$out/summary.json" ] || [ -f "$out/coupler.log" ]; }; then
+    echo "run.sh: replacing the previous run in $out (files of your own there stay)" >&2
+    force=1
+  else
+    echo "error: --out $out is not empty; add --force to replace what a run wrote there" \
+      "(files of your own stay), or choose another folder" >&2
+    exit 2
+  fi
+fi
 
 if [ -z "${PF_INSIDE_NETNS:-}" ]; then
   pf_ensure_deps || exit 1
@@ -92,7 +112,7 @@ if [ -z "$url" ] && [ -z "${PF_INSIDE_NETNS:-}" ]; then
   PF_INSIDE_NETNS=1 exec unshare --user --net --map-root-user -- "$0" "$scene" --out "$out" \
     --fault-drop "$drop" --threads "$threads" ${stall:+--stall-timeout "$stall"} \
     ${solid_exe:+--solid "$solid_exe"} ${fluid_exe:+--fluid "$fluid_exe"} --no-build \
-    $([ "$record" -eq 1 ] && echo --record)
+    $([ "$record" -eq 1 ] && echo --record) $([ "$force" -eq 1 ] && echo --force)
 fi
 if [ -n "${PF_INSIDE_NETNS:-}" ]; then
   ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo ||
@@ -100,9 +120,7 @@ if [ -n "${PF_INSIDE_NETNS:-}" ]; then
 fi
 
 if [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
-  [ -f "$out/summary.json" ] || [ -f "$out/coupler.log" ] ||
-    { echo "error: --out $out is not empty and holds no previous porefrac run" >&2; exit 2; }
-  # Only what a run writes goes: files a user put there stay.
+  # --force (checked above): only what a run writes goes; files a user put there stay.
   rm -f "$out"/fluid_[0-9]*.h5 "$out"/{particles,probes,failures,sample}.h5 \
     "$out"/{fluid,particles}.xdmf "$out"/{coupler,solid,fluid,plot,logger}.log "$out"/*.pid \
     "$out"/*.part "$out"/summary.json "$out"/particles.png "$out"/messages.lcmlog \
@@ -138,20 +156,29 @@ stop_all() {
 }
 trap 'echo "run.sh: interrupted, stopping all processes" >&2; stop_all; exit 130' INT TERM
 
+# A failed summary.json, when the coupler could not write one (it was killed or stopped).
+write_failed_summary() {  # why steps_completed
+  [ -s "$out/summary.json" ] && return
+  local file=${scene//\\/\\\\} why=${1//\\/\\\\}
+  file=${file//\"/\\\"}
+  why=${why//\"/\\\"}
+  printf '{\n  "status": "failed",\n  "error": "%s",\n  "scene": "%s",\n  "steps_completed": %s\n}\n' \
+    "$why" "$file" "$2" >"$out/summary.json.part" &&
+    mv "$out/summary.json.part" "$out/summary.json"
+}
+last_reported_step() {
+  grep -o '^step [0-9]*' "$out/coupler.log" 2>/dev/null | tail -1 | cut -d' ' -f2
+}
+
 # The coupler was killed (exit status 128 + signal): it could not name itself or write its
 # summary, so this does, with the last step its log reported.
 coupler_died() {
   local sig=$(($1 - 128)) name last
   name=$(kill -l "$sig" 2>/dev/null || echo "$sig")
-  last=$(grep -o '^step [0-9]*' "$out/coupler.log" 2>/dev/null | tail -1 | cut -d' ' -f2)
+  last=$(last_reported_step)
   local why="coupler process died (signal $name); last step reported: ${last:-none}"
   echo "run.sh: $why (log: $out/coupler.log)" >&2
-  [ -s "$out/summary.json" ] && return
-  local file=${scene//\\/\\\\}
-  file=${file//\"/\\\"}
-  printf '{\n  "status": "failed",\n  "error": "%s",\n  "scene": "%s",\n  "steps_completed": %s\n}\n' \
-    "$why" "$file" "${last:-0}" >"$out/summary.json.part" &&
-    mv "$out/summary.json.part" "$out/summary.json"
+  write_failed_summary "$why" "${last:-0}"
 }
 
 if [ "$record" -eq 1 ]; then
@@ -205,6 +232,15 @@ done
 stop_all
 wait "$tail_pid" 2>/dev/null
 rm -f "$out"/*.pid
+if [ $status -ne 0 ] && [ ! -s "$out/summary.json" ]; then
+  # The coupler went without a word (stopped, then killed here): the solvers' reason stands.
+  why=$(grep -h -m1 -E ": stopped: |: runtime failure: " "$out"/{solid,fluid}.log 2>/dev/null | head -1)
+  # A solver waiting for STEP n had completed n - 1.
+  next=$(grep -h -o -m1 'waiting for PF_STEP of step [0-9]*' "$out"/{solid,fluid}.log 2>/dev/null |
+    head -1 | grep -o '[0-9]*$')
+  if [ -n "$next" ]; then last=$((next - 1)); else last=$(last_reported_step); fi
+  write_failed_summary "${why:-the coupler ended without a summary}" "${last:-0}"
+fi
 if [ $status -ne 0 ]; then
   for role in solid fluid; do
     [ -f "$out/$role.log" ] && grep -h -E "error|stopped|failure" "$out/$role.log" | head -3 >&2

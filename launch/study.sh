@@ -41,8 +41,9 @@ job() {
   mkdir -p "$dir/logs"
   # A run whose simulation ended well but whose analysis did not is only re-analysed.
   if ! grep -q '"status": *"ok"' "$run/summary.json" 2>/dev/null; then
-    rm -f "$run"/study_params.json "$run"/fracture_analysis.*  # run.sh wants its own dir
-    "$PF_ROOT/launch/run.sh" "$dir/scenes/$name.toml" --out "$run" --threads 1 --no-build \
+    # A failed earlier try is replaced: the folder is the study's own.
+    rm -f "$run"/study_params.json "$run"/fracture_analysis.*
+    "$PF_ROOT/launch/run.sh" "$dir/scenes/$name.toml" --out "$run" --threads 1 --no-build --force \
       >"$log" 2>&1 || rc=$?
   fi
   mkdir -p "$run" && cp "$dir/scenes/$name.json" "$run/study_params.json" || rc=1

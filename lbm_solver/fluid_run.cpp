@@ -100,8 +100,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   omp_set_num_threads(options.threads);
 
   transport::Endpoint ep(transport::process_endpoint(options, "fluid", scene.run.seed));
-  transport::SolverSession session(ep, "fluid",
-                                   transport::stall_timeout(options, scene.run.stall_timeout));
+  transport::SolverSession session(ep, "fluid", transport::liveness(options, scene.run));
   // What crosses between the solvers is the solid's to declare, in SHAPES.
   if (scene.has_solid) {
     ep.listen<porefrac::shapes_t>(transport::channel::kShapes);
@@ -147,46 +146,52 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   std::vector<LinkLoad> raw, previous, published;
   const std::size_t n_particles = particles.ids().size();
   std::size_t opened = 0;  // flow channels opened by broken bonds
-  for (std::int64_t n = 0;; ++n) {
-    const porefrac::step_t cmd = session.next_step(n);
-    if (fluid.pressure_ramp > 0.0)
-      model->set_pressure_ramp(std::min(1.0, cmd.time / fluid.pressure_ramp));
-    model->apply_boundaries();
-    if (cmd.command == porefrac::step_t::FINISH) {
-      writer.write(n, cmd.time, model->fields(output_window(fluid)));
-      probes.write(cmd.time, *model);
-      if (channels) std::cout << "fluid: " << opened << " flow channels opened\n";
-      session.finish(
-          n, transport::checksum_bytes(published.data(), published.size() * sizeof(LinkLoad)));
-      return 0;
-    }
-    if (coupled) {
-      const auto kin = session.await<porefrac::kinematics_t>(kKinematics, n);
-      try {
-        particles.update(kin);
-      } catch (const std::runtime_error& e) {
-        throw process::RunAborted(e.what());
-      }
-      if (channels && fluid.open_broken_channels && kin.n_broken > 0)
-        opened += model->open_channels(kin.broken);
-      model->set_particles(particles.motion());
-    }
-    if (n == 0 || due(n, fluid.output_every))
-      writer.write(n, cmd.time, model->fields(output_window(fluid)));
-    if (due(n, fluid.probe_every)) probes.write(cmd.time, *model);
-    if (!model->advance(n_particles, raw).healthy) {
+  try {
+    for (std::int64_t n = 0;; ++n) {
+      const porefrac::step_t cmd = session.next_step(n);
+      if (fluid.pressure_ramp > 0.0)
+        model->set_pressure_ramp(std::min(1.0, cmd.time / fluid.pressure_ramp));
       model->apply_boundaries();
-      const std::string where = model->locate_blowup();
-      session.blowup(n, "fluid: numerical blow-up at step " + std::to_string(n) + ": " +
-                            (where.empty() ? "out-of-band state during the update" : where));
+      if (cmd.command == porefrac::step_t::FINISH) {
+        writer.write(n, cmd.time, model->fields(output_window(fluid)));
+        probes.write(cmd.time, *model);
+        if (channels) std::cout << "fluid: " << opened << " flow channels opened\n";
+        session.finish(
+            n, transport::checksum_bytes(published.data(), published.size() * sizeof(LinkLoad)));
+        return 0;
+      }
+      if (coupled) {
+        const auto kin = session.await<porefrac::kinematics_t>(kKinematics, n);
+        try {
+          particles.update(kin);
+        } catch (const std::runtime_error& e) {
+          throw process::RunAborted(e.what());
+        }
+        if (channels && fluid.open_broken_channels && kin.n_broken > 0)
+          opened += model->open_channels(kin.broken);
+        model->set_particles(particles.motion());
+      }
+      if (n == 0 || due(n, fluid.output_every))
+        writer.write(n, cmd.time, model->fields(output_window(fluid)));
+      if (due(n, fluid.probe_every)) probes.write(cmd.time, *model);
+      if (!model->advance(n_particles, raw).healthy) {
+        model->apply_boundaries();
+        const std::string where = model->locate_blowup();
+        session.blowup(n, "fluid: numerical blow-up at step " + std::to_string(n) + ": " +
+                              (where.empty() ? "out-of-band state during the update" : where));
+      }
+      average_loads(raw, n == 0 || !fluid.average_force ? raw : previous, published);
+      previous.swap(raw);
+      if (coupled)
+        ep.publish(transport::channel::kHydro,
+                   make_hydro(ep.run_id(), n, particles.ids(), published, units));
+      session.done(
+          n, transport::checksum_bytes(published.data(), published.size() * sizeof(LinkLoad)));
     }
-    average_loads(raw, n == 0 || !fluid.average_force ? raw : previous, published);
-    previous.swap(raw);
-    if (coupled)
-      ep.publish(transport::channel::kHydro,
-                 make_hydro(ep.run_id(), n, particles.ids(), published, units));
-    session.done(n,
-                 transport::checksum_bytes(published.data(), published.size() * sizeof(LinkLoad)));
+  } catch (const process::RunAborted&) {
+    throw;
+  } catch (const std::exception& e) {  // an output that cannot be written
+    session.fail(e.what());
   }
 }
 

@@ -29,9 +29,11 @@ add_library(porefrac_transport
   transport/validate.cpp
   transport/fault_injection.cpp
   transport/process_endpoint.cpp
-  transport/solver_session.cpp)
+  transport/solver_session.cpp
+  transport/heartbeat.cpp)
 add_dependencies(porefrac_transport porefrac_lcm_types)
 target_include_directories(porefrac_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Generated and third-party headers: not ours to warn about.
 target_include_directories(porefrac_transport SYSTEM PUBLIC ${GEN_DIR} ${LCM_INCLUDE_DIR})
-target_link_libraries(porefrac_transport PUBLIC porefrac_run ${LCM_LIBRARY})
+find_package(Threads REQUIRED)
+target_link_libraries(porefrac_transport PUBLIC porefrac_run ${LCM_LIBRARY} Threads::Threads)

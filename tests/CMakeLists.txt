@@ -70,3 +70,8 @@ add_test(NAME rerun_keeps_user_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/rerun_keeps_user_files.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test_runs/rerun_keeps_user_files)
 set_tests_properties(rerun_keeps_user_files PROPERTIES LABELS integration TIMEOUT 120)
+# A full disk stops the run with the file and the reason named, and keeps what was written whole.
+add_test(NAME disk_full
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/disk_full.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test_runs/disk_full)
+set_tests_properties(disk_full PROPERTIES LABELS integration TIMEOUT 120)

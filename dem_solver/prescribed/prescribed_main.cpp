@@ -68,8 +68,7 @@ Path prepare(const std::string& file) {
 int run(const Path& path, const process::ProcessOptions& options) {
   const SolidScene& scene = path.scene;
   transport::Endpoint ep(transport::process_endpoint(options, "solid", scene.run.seed));
-  transport::SolverSession session(ep, "solid",
-                                   transport::stall_timeout(options, scene.run.stall_timeout));
+  transport::SolverSession session(ep, "solid", transport::liveness(options, scene.run));
   const bool coupled = scene.solid.effects.count(dem::kHydrodynamics) > 0;
   if (coupled) ep.listen<porefrac::hydro_t>(ch::kHydro);
   Bodies bodies = path.start;

@@ -57,8 +57,7 @@ scene::RunScene load(const std::string& file) {
 int run(const scene::RunScene& scene, const process::ProcessOptions& options) {
   const double mu = scene.fluid_properties->density * scene.fluid_properties->viscosity;
   transport::Endpoint ep(transport::process_endpoint(options, "fluid", scene.run.seed));
-  transport::SolverSession session(ep, "fluid",
-                                   transport::stall_timeout(options, scene.run.stall_timeout));
+  transport::SolverSession session(ep, "fluid", transport::liveness(options, scene.run));
   ep.listen<porefrac::shapes_t>(ch::kShapes);
   ep.listen<porefrac::kinematics_t>(ch::kKinematics);
   const auto shapes = session.await<porefrac::shapes_t>(ch::kShapes, ch::kOnce);

@@ -1,16 +1,31 @@
 #include "run/h5_series.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace porefrac::io {
 namespace {
 
+// The errors are reported by our exceptions, one line each, not by HDF5's stack dumps.
+const bool kQuietHdf5 = (H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), true);
+
+// "cannot write PATH: No space left on device": the system's reason when there is one.
+std::runtime_error write_error(const std::string& what) {
+  const int e = errno;
+  return std::runtime_error("cannot write " + what +
+                            (e != 0 ? std::string(": ") + std::strerror(e) : std::string()));
+}
+
 hid_t create_file(const std::string& path) {
+  (void)kQuietHdf5;
+  errno = 0;
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
   hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
   H5Pclose(fcpl);
-  if (f < 0) throw std::runtime_error("cannot create HDF5 file " + path);
+  if (f < 0) throw write_error(path);
   return f;
 }
 
@@ -22,7 +37,7 @@ hid_t untimed_dcpl() {
 
 }  // namespace
 
-H5Series::H5Series(const std::string& path) : file_(create_file(path)) {}
+H5Series::H5Series(const std::string& path) : path_(path), file_(create_file(path)) {}
 
 H5Series::~H5Series() {
   for (auto& [name, s] : sets_) H5Dclose(s.id);
@@ -43,7 +58,7 @@ void H5Series::add(const std::string& name, const std::vector<hsize_t>& row_shap
   hid_t id = H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
   H5Pclose(dcpl);
   H5Sclose(space);
-  if (id < 0) throw std::runtime_error("cannot create dataset " + name);
+  if (id < 0) throw write_error(path_ + " (dataset " + name + ")");
   sets_[name] = Set{id, type, row_shape, 0};
 }
 
@@ -55,14 +70,15 @@ void H5Series::append(const std::string& name, const void* row) {
     start.push_back(0);
     count.push_back(d);
   }
-  if (H5Dset_extent(s.id, dims.data()) < 0) throw std::runtime_error("cannot extend " + name);
+  errno = 0;
+  if (H5Dset_extent(s.id, dims.data()) < 0) throw write_error(path_ + " (dataset " + name + ")");
   hid_t file_space = H5Dget_space(s.id);
   H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   hid_t mem_space = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
   const herr_t rc = H5Dwrite(s.id, s.type, mem_space, file_space, H5P_DEFAULT, row);
   H5Sclose(mem_space);
   H5Sclose(file_space);
-  if (rc < 0) throw std::runtime_error("cannot write " + name);
+  if (rc < 0) throw write_error(path_ + " (dataset " + name + ")");
   ++s.rows;
 }
 
@@ -98,25 +114,38 @@ void H5Series::write_strings(const std::string& name, const std::vector<std::str
 }
 
 void H5Series::flush() {
-  H5Fflush(file_, H5F_SCOPE_LOCAL);
+  errno = 0;
+  if (H5Fflush(file_, H5F_SCOPE_LOCAL) < 0) throw write_error(path_);
 }
 
 void write_fields(const std::string& path, const std::vector<FieldArray>& fields) {
   const std::string tmp = path + ".part";
   hid_t f = create_file(tmp);
   hid_t dcpl = untimed_dcpl();
+  int failed = -1;  // errno of the first failure
+  const auto check = [&](herr_t rc) {
+    if (rc < 0 && failed < 0) failed = errno;
+  };
+  errno = 0;
   for (const auto& a : fields) {
+    if (failed >= 0) break;
     hid_t space = H5Screate_simple(static_cast<int>(a.dims.size()), a.dims.data(), nullptr);
     hid_t d =
         H5Dcreate2(f, a.name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data);
-    H5Dclose(d);
+    check(d < 0 ? -1 : H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data));
+    if (d >= 0) check(H5Dclose(d));
     H5Sclose(space);
   }
   H5Pclose(dcpl);
-  H5Fclose(f);
-  // Readers never see a half-written snapshot.
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  check(H5Fclose(f));
+  // Readers never see a half-written snapshot, and a failed one never replaces a good one.
+  if (failed >= 0) {
+    std::remove(tmp.c_str());
+    errno = failed;
+    throw write_error(path);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw write_error(path + " (renaming " + tmp + ")");
 }
 
 std::vector<double> read_doubles(const std::string& path, const std::string& name,

@@ -1,7 +1,8 @@
 #pragma once
 // HDF5 helpers. H5Series: a file of time series whose datasets grow along the first (time)
 // axis, flushed after every row so a crash keeps what was written. write_fields: one file of
-// fixed-size arrays. Object timestamps are off so identical runs give identical bytes.
+// fixed-size arrays. Object timestamps are off so identical runs give identical bytes. A write
+// that fails (a full disk) throws std::runtime_error naming the file and the system's reason.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -34,6 +35,7 @@ class H5Series {
     std::vector<hsize_t> row_shape;
     hsize_t rows = 0;
   };
+  std::string path_;
   hid_t file_;
   std::map<std::string, Set> sets_;
 };

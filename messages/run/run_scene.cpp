@@ -12,7 +12,11 @@ RunSpec read_run(const TableReader& t) {
   if (seed < 0) t.fail("seed", "must be >= 0");
   r.seed = static_cast<std::uint64_t>(seed);
   r.stall_timeout = t.number("stall_timeout", r.stall_timeout);
-  if (r.stall_timeout <= 0.0) t.fail("stall_timeout", "must be > 0");
+  if (r.stall_timeout < 0.0 || r.stall_timeout > 1e6)
+    t.fail("stall_timeout", "must be in [0, 1e6] s (0: no limit on a step)");
+  r.heartbeat_timeout = t.number("heartbeat_timeout", r.heartbeat_timeout);
+  if (r.heartbeat_timeout < 1.0 || r.heartbeat_timeout > 3600.0)
+    t.fail("heartbeat_timeout", "must be in [1, 3600] s");
   r.solid_solver = t.string("solid_solver", r.solid_solver);
   r.fluid_solver = t.string("fluid_solver", r.fluid_solver);
   if (r.solid_solver.empty()) t.fail("solid_solver", "must name an executable");

@@ -19,7 +19,8 @@ struct RunSpec {
   std::int64_t steps = 0;         // number of coupled steps
   std::int64_t output_every = 1;  // particle output interval, steps
   std::uint64_t seed = 1;
-  double stall_timeout = 10.0;                // s a step may take before a solver counts as hung
+  double stall_timeout = 0.0;      // s one step may take before a solver counts as hung; 0: none
+  double heartbeat_timeout = 5.0;  // s of heartbeat silence before a process counts as stopped
   std::string solid_solver = "porefrac_dem";  // executable of the solid role
   std::string fluid_solver = "porefrac_lbm";  // executable of the fluid role
 };

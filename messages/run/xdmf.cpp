@@ -1,6 +1,8 @@
 #include "run/xdmf.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -11,12 +13,18 @@
 namespace porefrac::io {
 namespace {
 
+// A failed write (a full disk) leaves the previous file in place and no .part behind.
 void replace_file(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+  errno = 0;
+  std::ofstream out(tmp);
+  out << text;
+  out.close();
+  if (!out) {
+    const int e = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path +
+                             (e != 0 ? std::string(": ") + std::strerror(e) : std::string()));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
 }

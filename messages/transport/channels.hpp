@@ -17,6 +17,9 @@ inline std::string hello(const std::string& role) {
 inline std::string done(const std::string& role) {
   return "PF_DONE_" + role;
 }
+inline std::string heartbeat(const std::string& role) {
+  return "PF_HEARTBEAT_" + role;
+}
 // Key used for messages sent once per run (hello, shapes) instead of a step.
 constexpr long long kOnce = -1;
 }  // namespace porefrac::transport::channel

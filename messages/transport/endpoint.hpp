@@ -121,6 +121,7 @@ class Endpoint {
   const Counters& counters() const { return counters_; }
   double wait_seconds() const { return wait_s_; }
   std::int64_t run_id() const { return options_.run_id; }
+  const std::string& url() const { return url_; }  // as opened (bus_url)
 
  private:
   static constexpr int kQueueCapacity = 4096;

@@ -1,11 +1,13 @@
 #pragma once
 // What every process of a run derives the same way from its command line: its endpoint (one
 // URL and run id for all, a fault-injection stream of its own per role, so lost messages
-// differ between processes but repeat between runs) and its stall timeout.
+// differ between processes but repeat between runs) and its liveness limits.
 #include <string>
 
 #include "run/process_options.hpp"
+#include "run/run_scene.hpp"
 #include "transport/endpoint.hpp"
+#include "transport/heartbeat.hpp"
 
 namespace porefrac::transport {
 
@@ -13,9 +15,9 @@ namespace porefrac::transport {
 EndpointOptions process_endpoint(const process::ProcessOptions& o, const std::string& role,
                                  std::uint64_t seed);
 
-// --stall-timeout when given, else the scene's run.stall_timeout.
-inline double stall_timeout(const process::ProcessOptions& o, double scene_timeout) {
-  return o.stall_timeout > 0 ? o.stall_timeout : scene_timeout;
+// --stall-timeout when given, else the scene's run.stall_timeout; the scene's heartbeat timeout.
+inline Liveness liveness(const process::ProcessOptions& o, const scene::RunSpec& run) {
+  return {o.stall_timeout > 0 ? o.stall_timeout : run.stall_timeout, run.heartbeat_timeout};
 }
 
 }  // namespace porefrac::transport

@@ -2,14 +2,19 @@
 
 #include <unistd.h>
 
+#include <limits>
+
 namespace porefrac::transport {
 
-SolverSession::SolverSession(Endpoint& ep, std::string role, double stall_timeout)
+SolverSession::SolverSession(Endpoint& ep, std::string role, const Liveness& live)
     : ep_(ep),
       role_(std::move(role)),
+      live_(live),
       // The coupler may wait a whole stall timeout on the slower solver before the next step.
-      peer_timeout_(3.0 * stall_timeout + 5.0),
-      start_(std::chrono::steady_clock::now()) {
+      peer_timeout_(live.stall_timeout > 0 ? 3.0 * live.stall_timeout + 5.0
+                                           : std::numeric_limits<double>::infinity()),
+      start_(std::chrono::steady_clock::now()),
+      heartbeat_(ep.url(), ep.run_id(), role_, {"coupler"}) {
   ep_.listen<porefrac::step_t>(channel::kStep);
   ep_.listen<porefrac::step_t>(channel::kAbort);
 }
@@ -28,7 +33,18 @@ void SolverSession::hello(const std::string& executable, const std::vector<std::
   ep_.publish(channel::hello(role_), h);
 }
 
+bool SolverSession::stop_waiting(std::chrono::steady_clock::time_point since) {
+  if (aborted()) return true;
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+  coupler_trouble_ = peer_silence(heartbeat_, "coupler", live_.heartbeat_timeout, waited);
+  return !coupler_trouble_.empty();
+}
+
 std::string SolverSession::describe(const AwaitFailed& f) const {
+  if (!f.timed_out && !coupler_trouble_.empty())
+    return "the coupler " + coupler_trouble_ + ", waiting for " + f.channel + " of step " +
+           std::to_string(f.step);
   if (!f.timed_out) return "run aborted by the coupler";
   return "no message on " + f.channel + " for step " + std::to_string(f.step) + " within " +
          std::to_string(static_cast<int>(peer_timeout_)) + " s";
@@ -36,6 +52,7 @@ std::string SolverSession::describe(const AwaitFailed& f) const {
 
 porefrac::step_t SolverSession::next_step(std::int64_t n) {
   auto s = await<porefrac::step_t>(channel::kStep, n);
+  step_ = n;
   if (s.command == porefrac::step_t::ABORT) throw RunAborted("run aborted by the coupler");
   return s;
 }
@@ -66,8 +83,17 @@ void SolverSession::done(std::int64_t step, std::int64_t checksum, std::int32_t 
 }
 
 void SolverSession::blowup(std::int64_t step, const std::string& detail) {
+  report(step, porefrac::done_t::BLOWUP, detail);
+}
+
+void SolverSession::fail(const std::string& what) {
+  report(step_, porefrac::done_t::FAILED,
+         role_ + ": " + what + " at step " + std::to_string(step_));
+}
+
+void SolverSession::report(std::int64_t step, std::int8_t health, const std::string& detail) {
   porefrac::done_t d = make_done(step, 0);
-  d.health = porefrac::done_t::BLOWUP;
+  d.health = health;
   d.detail = detail;
   ep_.publish(channel::done(role_), d);
   // Stay long enough to answer a resend of the report, then stop.

@@ -152,6 +152,16 @@ std::string check_encoding<porefrac::hello_t>(const void* data, std::size_t size
 }
 
 template <>
+std::string check_encoding<porefrac::heartbeat_t>(const void* data, std::size_t size,
+                                                  const WireLimits& limits) {
+  Wire w = wire<porefrac::heartbeat_t>(data, size, limits);
+  w.skip(kI64, "run_id");
+  w.string("role");
+  w.skip(kI32 + kI64 + kI8, "pid, seq, state");
+  return w.end();
+}
+
+template <>
 std::string check_encoding<porefrac::step_t>(const void* data, std::size_t size,
                                              const WireLimits& limits) {
   Wire w = wire<porefrac::step_t>(data, size, limits);
@@ -256,6 +266,14 @@ std::string check_encoding<porefrac::resend_t>(const void* data, std::size_t siz
 std::string validate(const porefrac::hello_t& m) {
   if (m.role.empty()) return "empty role";
   return check_count(m.n_effects, m.effects.size(), "effects");
+}
+
+std::string validate(const porefrac::heartbeat_t& m) {
+  if (m.role.empty()) return "empty role";
+  if (m.seq < 0) return "negative seq";
+  if (m.state != porefrac::heartbeat_t::ALIVE && m.state != porefrac::heartbeat_t::LEAVING)
+    return "unknown state";
+  return "";
 }
 
 std::string validate(const porefrac::step_t& m) {

@@ -11,6 +11,7 @@
 #include "porefrac/bonds_t.hpp"
 #include "porefrac/done_t.hpp"
 #include "porefrac/failure_t.hpp"
+#include "porefrac/heartbeat_t.hpp"
 #include "porefrac/hello_t.hpp"
 #include "porefrac/hydro_t.hpp"
 #include "porefrac/kinematics_t.hpp"
@@ -29,6 +30,8 @@ template <class T>
 std::string check_encoding(const void* data, std::size_t size, const WireLimits& limits = {});
 template <>
 std::string check_encoding<porefrac::hello_t>(const void*, std::size_t, const WireLimits&);
+template <>
+std::string check_encoding<porefrac::heartbeat_t>(const void*, std::size_t, const WireLimits&);
 template <>
 std::string check_encoding<porefrac::step_t>(const void*, std::size_t, const WireLimits&);
 template <>
@@ -64,6 +67,7 @@ std::string decode_checked(T& msg, const void* data, std::size_t size) {
 }
 
 std::string validate(const porefrac::hello_t& m);
+std::string validate(const porefrac::heartbeat_t& m);
 std::string validate(const porefrac::step_t& m);
 std::string validate(const porefrac::shapes_t& m);
 std::string validate(const porefrac::bonds_t& m);

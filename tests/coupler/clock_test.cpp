@@ -254,6 +254,30 @@ TEST(LockStepClock, HungSolverIsReportedAfterTheStallTimeout) {
   EXPECT_LT(s, 3.0);
 }
 
+TEST(LockStepClock, WithoutAStallTimeoutALongStepIsWaitedFor) {
+  test::TempDir dir;
+  auto fluid = plan("fluid");
+  fluid.done_delay_ms[1] = 1500;  // a long step: both processes keep beating meanwhile
+  const auto o = run_clock(tiny_scene(3), dir.str(), 210, {plan("solid"), fluid}, 0.0);
+  EXPECT_EQ(o.status, 0) << o.summary;
+  EXPECT_TRUE(o.solvers.at("fluid").finished);
+}
+
+TEST(LockStepClock, SolverThatLeavesEarlyIsNamedAtOnce) {
+  test::TempDir dir;
+  auto solid = plan("solid");
+  solid.leave_step = 2;  // returns as if done: its heartbeat says LEAVING
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto o = run_clock(tiny_scene(6), dir.str(), 211, {solid, plan("fluid")}, 0.0);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(o.status, 1);
+  EXPECT_EQ(field(o.summary, "error"),
+            "solid process (fake_solid, pid " + std::to_string(getpid()) +
+                ") exited before the end of the run, waiting for its DONE of step 2"
+                "; last completed step 1");
+  EXPECT_LT(s, 2.0);
+}
+
 TEST(LockStepClock, DeadSolverIsReported) {
   test::TempDir dir;
   const pid_t child = fork();  // a process that has exited by the time the run starts

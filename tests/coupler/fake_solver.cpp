@@ -82,7 +82,7 @@ FakeSolverResult FakeSolver::join() {
 void FakeSolver::run() {
   sleep_ms(plan_.start_delay_ms);
   transport::Endpoint ep(endpoint_options(plan_));
-  transport::SolverSession session(ep, plan_.role, plan_.stall_timeout);
+  transport::SolverSession session(ep, plan_.role, {plan_.stall_timeout, plan_.heartbeat_timeout});
   try {
     if (plan_.hello_pid > 0)
       hello_as(ep, plan_);
@@ -91,6 +91,7 @@ void FakeSolver::run() {
     for (std::int64_t n = 0;; ++n) {
       const step_t s = session.next_step(n);
       result_.last_step = n;
+      if (n == plan_.leave_step) return;
       if (s.command == step_t::FINISH) {
         session.finish(n, fake_checksum(plan_.role, n));
         result_.finished = true;

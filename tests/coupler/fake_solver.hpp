@@ -26,6 +26,8 @@ struct FakeSolverPlan {
   std::string role;
   std::int64_t run_id = 0;
   double stall_timeout = 2.0;
+  double heartbeat_timeout = 5.0;
+  std::int64_t leave_step = -1;               // return (exit 0) when released for this step
   int start_delay_ms = 0;                     // before HELLO
   std::map<std::int64_t, int> done_delay_ms;  // per step, before DONE (a slow solver)
   std::int64_t withhold_done_step = -1;       // DONE only once the coupler asks again

@@ -145,20 +145,51 @@ TEST(Run, KilledSolverStopsEverythingWithinTheBound) {
   for (int pid : {fluid, coupler}) EXPECT_NE(kill(pid, 0), 0) << "process " << pid << " survived";
 }
 
-TEST(Run, HungSolverIsDetectedAfterTheStallTimeout) {
-  const std::string out = fresh_out_dir("hang");
-  const int run = start_scene(kLong, out, {"--stall-timeout", "2"});
-  const int fluid = solver_pid(out, "fluid");
-  ASSERT_GT(fluid, 0);
+namespace {
+// Starts the long scene, stops (SIGSTOP) one of its processes after 1.5 s and waits for the
+// run's end; seconds are counted from the stop. A status of -1: the process was not found.
+RunResult stop_one(const std::string& out, const std::string& role,
+                   const std::vector<std::string>& args = {}) {
+  const int run = start_scene(kLong, out, args);
+  const int pid = solver_pid(out, role);
+  if (pid <= 0) return RunResult{};
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ASSERT_EQ(kill(fluid, SIGSTOP), 0);
-  const RunResult r = wait_run(run, out);  // seconds: from the stop to the end of the run
-  kill(fluid, SIGKILL);
+  if (kill(pid, SIGSTOP) != 0) return RunResult{};
+  const RunResult r = wait_run(run, out);
+  kill(pid, SIGKILL);
+  return r;
+}
+}  // namespace
+
+TEST(Run, HungSolverIsDetectedAfterTheStallTimeout) {
+  const RunResult r = stop_one(fresh_out_dir("hang"), "fluid", {"--stall-timeout", "2"});
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_LT(r.seconds, 2.0 + 5.0);  // the stall timeout plus shutdown
   EXPECT_TRUE(
       std::regex_search(r.output, std::regex("fluid process .*hung: no DONE for step [0-9]+")))
       << r.output;
+}
+
+// Without a stall timeout (the default) a stopped process is found by its heartbeat's silence.
+TEST(Run, StoppedSolverIsFoundByItsSilentHeartbeat) {
+  const RunResult r = stop_one(fresh_out_dir("stop_solver"), "fluid");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_LT(r.seconds, 5.0 + 4.0);  // the heartbeat timeout plus shutdown
+  EXPECT_TRUE(std::regex_search(
+      r.output, std::regex("fluid process .*fell silent: no heartbeat for 5 s .*step [0-9]+")))
+      << r.output;
+}
+
+TEST(Run, StoppedCouplerIsFoundByTheSolversAndNamedInTheSummary) {
+  const std::string out = fresh_out_dir("stop_coupler");
+  const RunResult r = stop_one(out, "coupler");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_LT(r.seconds, 5.0 + 5.0);  // the heartbeat timeout, the wait for the coupler, shutdown
+  const std::string summary = slurp(out + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("stopped: the coupler fell silent: no heartbeat for 5 s"),
+            std::string::npos)
+      << summary;
 }
 
 TEST(Run, BadSceneExitsTwoAndWritesNothing) {

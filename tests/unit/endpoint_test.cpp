@@ -13,7 +13,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "transport/channels.hpp"
 #include "transport/endpoint.hpp"
+#include "transport/heartbeat.hpp"
 
 using namespace porefrac;
 using transport::Endpoint;
@@ -184,4 +186,51 @@ TEST(BusUrl, UdpmUrlsAskForTheLargestSocketBufferTheKernelGrants) {
   std::remove(file.c_str());  // unreadable: 4 MiB
   EXPECT_EQ(transport::bus_url("udpm://239.255.76.68:7668", file),
             "udpm://239.255.76.68:7668?recv_buf_size=4194304");
+}
+
+TEST(Heartbeat, PeersAreHeardUntilTheyLeaveAndOtherRunsAreNot) {
+  using transport::Heartbeat;
+  Heartbeat coupler(kUrl, 31, "coupler", {"solid", "fluid"});
+  EXPECT_FALSE(coupler.silent_for("solid"));
+  // Never heard: silent only once the start limit has passed.
+  EXPECT_EQ(transport::peer_silence(coupler, "solid", 5.0, 1.0), "");
+  EXPECT_NE(transport::peer_silence(coupler, "solid", 5.0, transport::kStartLimit + 1.0)
+                .find("fell silent"),
+            std::string::npos);
+  {
+    Heartbeat solid(kUrl, 31, "solid", {"coupler"});
+    Heartbeat other_run(kUrl, 32, "fluid", {"coupler"});
+    // Two periods: the solid's beats arrive, the other run's are foreign.
+    std::this_thread::sleep_for(std::chrono::duration<double>(3 * Heartbeat::kPeriod));
+    ASSERT_TRUE(coupler.silent_for("solid"));
+    EXPECT_LT(*coupler.silent_for("solid"), 2 * Heartbeat::kPeriod);
+    EXPECT_TRUE(solid.silent_for("coupler"));
+    EXPECT_FALSE(coupler.silent_for("fluid"));
+    EXPECT_FALSE(coupler.left("solid"));
+    EXPECT_EQ(transport::peer_silence(coupler, "solid", 5.0, 100.0), "");
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_TRUE(coupler.left("solid"));
+  EXPECT_EQ(transport::peer_silence(coupler, "solid", 5.0, 0.0),
+            "exited before the end of the run");
+  EXPECT_EQ(coupler.rejected(), 0);
+}
+
+TEST(Heartbeat, ABeatOnAnotherRolesChannelIsRejected) {
+  using transport::Heartbeat;
+  Heartbeat coupler(kUrl, 33, "coupler", {"fluid"});
+  lcm::LCM bus(kUrl);
+  heartbeat_t forged{};
+  forged.run_id = 33;
+  forged.role = "solid";
+  forged.seq = 1;
+  forged.state = heartbeat_t::LEAVING;
+  bus.publish(transport::channel::heartbeat("fluid"), &forged);
+  forged.role = "fluid";
+  forged.state = 7;
+  bus.publish(transport::channel::heartbeat("fluid"), &forged);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_FALSE(coupler.left("fluid"));
+  EXPECT_FALSE(coupler.silent_for("fluid"));
+  EXPECT_EQ(coupler.rejected(), 2);
 }

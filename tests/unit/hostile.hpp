@@ -16,6 +16,7 @@
 #include "porefrac/bonds_t.hpp"
 #include "porefrac/done_t.hpp"
 #include "porefrac/failure_t.hpp"
+#include "porefrac/heartbeat_t.hpp"
 #include "porefrac/hello_t.hpp"
 #include "porefrac/hydro_t.hpp"
 #include "porefrac/kinematics_t.hpp"
@@ -63,6 +64,13 @@ class Fields {
   std::size_t pos_ = 8;  // after the fingerprint
 };
 
+inline Fields fields(const heartbeat_t& m) {
+  Fields f;
+  f.fixed(8);
+  f.str(m.role);
+  f.fixed(4 + 8 + 1);
+  return f;
+}
 inline Fields fields(const hello_t& m) {
   Fields f;
   f.fixed(8);
@@ -150,6 +158,15 @@ std::size_t walked_size(const T& m) {
 }
 
 // Plausible messages of a run: right run id, a step the run really has, every count > 0.
+inline heartbeat_t sample_heartbeat(std::int64_t run_id, const std::string& role) {
+  heartbeat_t h{};
+  h.run_id = run_id;
+  h.role = role;
+  h.pid = 1;
+  h.seq = 3;
+  h.state = heartbeat_t::ALIVE;
+  return h;
+}
 inline hello_t sample_hello(std::int64_t run_id) {
   hello_t h;
   h.run_id = run_id;
@@ -344,6 +361,10 @@ inline std::vector<Target> every_channel(std::int64_t run_id, std::int64_t max_s
          [=](std::mt19937_64& rng) { return mutate(rng, sample_done(run_id, step(rng), role)); },
          "done_t"});
   }
+  for (const std::string role : {"coupler", "solid", "fluid"})
+    t.push_back({ch::heartbeat(role),
+                 [=](std::mt19937_64& rng) { return mutate(rng, sample_heartbeat(run_id, role)); },
+                 "heartbeat_t"});
   t.push_back({ch::kShapes,
                [=](std::mt19937_64& rng) { return mutate(rng, sample_shapes(run_id)); },
                "shapes_t"});

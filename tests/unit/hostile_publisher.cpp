@@ -40,9 +40,10 @@ struct Sniffer {
       return static_cast<std::int64_t>(v);
     };
     const std::int64_t hash = be(0);
-    for (std::int64_t h : {hello_t::getHash(), step_t::getHash(), shapes_t::getHash(),
-                           kinematics_t::getHash(), hydro_t::getHash(), done_t::getHash(),
-                           resend_t::getHash(), bonds_t::getHash(), failure_t::getHash()})
+    for (std::int64_t h :
+         {hello_t::getHash(), step_t::getHash(), shapes_t::getHash(), kinematics_t::getHash(),
+          hydro_t::getHash(), done_t::getHash(), resend_t::getHash(), bonds_t::getHash(),
+          failure_t::getHash(), heartbeat_t::getHash()})
       if (hash == h) {
         run_id = be(8);
         known = true;

@@ -281,6 +281,8 @@ TEST(Messages, EveryHostileDatagramOfTheFuzzTestsIsRejected) {
   const std::map<std::string, std::function<std::string(const std::vector<std::uint8_t>&)>> check =
       {
           {"hello_t", [](const auto& b) { return check_encoding<hello_t>(b.data(), b.size()); }},
+          {"heartbeat_t",
+           [](const auto& b) { return check_encoding<heartbeat_t>(b.data(), b.size()); }},
           {"step_t", [](const auto& b) { return check_encoding<step_t>(b.data(), b.size()); }},
           {"shapes_t", [](const auto& b) { return check_encoding<shapes_t>(b.data(), b.size()); }},
           {"bonds_t", [](const auto& b) { return check_encoding<bonds_t>(b.data(), b.size()); }},

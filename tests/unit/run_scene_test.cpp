@@ -74,3 +74,16 @@ TEST(RunScene, StepCountsBeyondTheLimitAreRefused) {
   EXPECT_NE(error_of(edit("duration = 0.01", "duration = 1e300")).find("more than the limit"),
             std::string::npos);
 }
+
+TEST(RunScene, LivenessLimitsDefaultToHeartbeatsOnlyAndAreRangeChecked) {
+  const auto s = load_run_scene(write_scene(kGoodScene));
+  EXPECT_EQ(s.run.stall_timeout, 0.0);  // no limit on a step: the heartbeat finds a stopped peer
+  EXPECT_EQ(s.run.heartbeat_timeout, 5.0);
+  const auto set = [](const std::string& kv) { return edit("dt = 2.5e-4", "dt = 2.5e-4\n" + kv); };
+  EXPECT_EQ(load_run_scene(write_scene(set("stall_timeout = 60.0"))).run.stall_timeout, 60.0);
+  EXPECT_NE(error_of(set("stall_timeout = -1.0")).find("'run.stall_timeout': must be in [0, 1e6]"),
+            std::string::npos);
+  EXPECT_NE(error_of(set("heartbeat_timeout = 0.5"))
+                .find("'run.heartbeat_timeout': must be in [1, 3600]"),
+            std::string::npos);
+}
