@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "effects/registry.hpp"
@@ -35,18 +36,30 @@ std::int64_t state_checksum(const Bodies& b) {
                                    static_cast<std::uint64_t>(h));
 }
 
-// Returns an empty string when every body is finite and near the box, else what is wrong.
-// Ten box diagonals from the centre is far beyond anything physical: a runaway, not a path.
-std::string find_blowup(const Bodies& b, const scene::Vec3& box) {
+// Returns an empty string when every body is finite, near the box and slow enough for its
+// substep h, else what is wrong. A surface that travels more than the particle's radius (the
+// dilation radius of a spheropolyhedron) in one substep can pass through a contact unseen; ten
+// box diagonals from the centre is far beyond anything physical: a runaway, not a path.
+std::string find_blowup(const Bodies& b, const scene::Vec3& box, double h, std::int64_t n) {
+  const std::string at = " at step " + std::to_string(n);
   const Vec3 size(box.data()), centre = 0.5 * size;
   const double far = 10.0 * size.norm();
   for (std::size_t i = 0; i < b.size(); ++i) {
     if (!b.x[i].allFinite() || !b.v[i].allFinite() || !b.omega[i].allFinite())
-      return "solid: non-finite state of particle " + std::to_string(b.id[i]);
+      return "solid: non-finite state of particle " + std::to_string(b.id[i]) + at;
+    const double speed = b.v[i].norm() + b.omega[i].norm() * b.bound[i];
+    if (b.radius[i] > 0.0 && speed * h > b.radius[i]) {
+      char what[200];
+      std::snprintf(what, sizeof what,
+                    "solid: particle %d moves %.3g times its radius per substep%s (surface speed "
+                    "%.3g m/s): contacts would be missed; raise solid.substeps or lower run.dt",
+                    b.id[i], speed * h / b.radius[i], at.c_str(), speed);
+      return what;
+    }
     if ((b.x[i] - centre).norm() > far)
       return "solid: particle " + std::to_string(b.id[i]) + " ran away to x = (" +
              std::to_string(b.x[i][0]) + ", " + std::to_string(b.x[i][1]) + ", " +
-             std::to_string(b.x[i][2]) + ") m";
+             std::to_string(b.x[i][2]) + ") m" + at;
   }
   return "";
 }
@@ -110,8 +123,9 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
       ep.publish(kKinematics, make_kinematics(ep.run_id(), n, bodies, broken));
       if (coupled) read_hydro(session.await<porefrac::hydro_t>(kHydro, n), bodies, model.hydro);
       advance(model, cmd.time, dt, solid.substeps);
-      if (auto where = find_blowup(bodies, scene.domain.size); !where.empty())
-        session.blowup(n, where + " at step " + std::to_string(n));
+      if (auto where = find_blowup(bodies, scene.domain.size, dt / solid.substeps, n);
+          !where.empty())
+        session.blowup(n, where);
       if ((n + 1) % scene.run.output_every == 0)
         writer.write(cmd.time + dt, bodies, model.hydro.force);
       broken.clear();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "lbm_model.hpp"
@@ -87,6 +88,33 @@ void print_channels(const FluidSpec& f, double channel_cells) {
             << "channel permeability)\n";
 }
 
+// The imprint of a particle is redone every step: a surface that moves half a cell or more in one
+// step skips cells, and its lattice speed is far beyond the compressibility bound long before.
+constexpr double kMostCellsPerStep = 0.5;
+
+// Stops the run (as a blow-up, naming the particle) when a particle's surface moves half a cell
+// per step; warns once when it passes the scene's Mach bound.
+void check_particle_speed(const ParticleMap& particles, const porefrac::kinematics_t& kin,
+                          std::int64_t n, const scene::LatticeUnits& units, const FluidSpec& f,
+                          transport::SolverSession& session, bool& warned) {
+  const auto fast = particles.fastest();
+  const double mach = fast.cells_per_step * std::sqrt(3.0);
+  const std::string who = "particle " + std::to_string(kin.id[fast.index]);
+  char what[160];
+  std::snprintf(what, sizeof what,
+                "%s moves %.3g cells per step at step %lld (surface speed %.3g m/s)", who.c_str(),
+                fast.cells_per_step, static_cast<long long>(n),
+                units.to_si_velocity(fast.cells_per_step));
+  if (fast.cells_per_step >= kMostCellsPerStep)
+    session.blowup(n, std::string("fluid: ") + what +
+                          "; the imprint needs below 0.5: lower run.dt or raise fluid.lattice.dx");
+  if (mach > f.max_mach && !warned) {
+    warned = true;
+    std::cout << "fluid: warning: " << what << ", lattice Mach " << mach
+              << " above fluid.lattice.max_mach = " << f.max_mach << "\n";
+  }
+}
+
 bool due(std::int64_t n, std::int64_t every) {
   return every > 0 && n % every == 0;
 }
@@ -145,7 +173,8 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   ProbeWriter probes(options.out, fluid.probes, units);
   std::vector<LinkLoad> raw, previous, published;
   const std::size_t n_particles = particles.ids().size();
-  std::size_t opened = 0;  // flow channels opened by broken bonds
+  std::size_t opened = 0;    // flow channels opened by broken bonds
+  bool warned_fast = false;  // a particle has passed the Mach bound
   try {
     for (std::int64_t n = 0;; ++n) {
       const porefrac::step_t cmd = session.next_step(n);
@@ -167,6 +196,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
         } catch (const std::runtime_error& e) {
           throw process::RunAborted(e.what());
         }
+        check_particle_speed(particles, kin, n, units, fluid, session, warned_fast);
         if (channels && fluid.open_broken_channels && kin.n_broken > 0)
           opened += model->open_channels(kin.broken);
         model->set_particles(particles.motion());

@@ -1,5 +1,6 @@
 #include "particle_map.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -44,6 +45,17 @@ void ParticleMap::update(const porefrac::kinematics_t& k) {
     }
     for (int a = 0; a < 4; ++a) m.q[a] = k.orientation[i][a];
   }
+}
+
+ParticleMap::Fastest ParticleMap::fastest() const {
+  Fastest f;
+  for (std::size_t i = 0; i < motion_.size(); ++i) {
+    const ParticleMotion& m = motion_[i];
+    const double s =
+        std::hypot(m.v[0], m.v[1], m.v[2]) + std::hypot(m.w[0], m.w[1], m.w[2]) * m.reach();
+    if (s > f.cells_per_step) f = {i, s};
+  }
+  return f;
 }
 
 }  // namespace porefrac::lbm

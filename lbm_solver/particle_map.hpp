@@ -19,6 +19,12 @@ class ParticleMap {
   // Throws std::runtime_error when the message does not list the particles of SHAPES.
   void update(const porefrac::kinematics_t& k);
   const std::vector<ParticleMotion>& motion() const { return motion_; }
+  // The particle whose surface moves fastest (|v| + |w| reach, cells per step), and that speed.
+  struct Fastest {
+    std::size_t index = 0;
+    double cells_per_step = 0.0;
+  };
+  Fastest fastest() const;
   const std::vector<int>& ids() const { return ids_; }
 
  private:

@@ -5,6 +5,7 @@ usage: /usr/bin/python3 tests/hard/run_hard.py OUT_DIR [SCENE ...]   (default: e
 
   # expect: bounded            the run ends with status 0 and passes its checks
   # expect: refused KEY        exit status 2, a message naming 'KEY', nothing written
+  # expect: stopped REGEX      exit status 1 (the run stopped itself) with REGEX in its output
   # check: NAME[=VALUE] ...    checks of a bounded run:
       finite                   every number in the run's HDF5 output is finite
       mass[=TOL]               the fluid's mass (sum of the pressure over the cells, a closed
@@ -37,9 +38,10 @@ def header(path):
         for line in f:
             if not line.startswith("#"):
                 break
-            m = re.match(r"# expect: (bounded|refused (\S+))\s*$", line)
+            m = re.match(r"# expect: (bounded|refused (\S+)|stopped (.+?))\s*$", line)
             if m:
-                expect = ("refused", m.group(2)) if m.group(2) else ("bounded", None)
+                expect = ("refused", m.group(2)) if m.group(2) else \
+                    ("stopped", m.group(3)) if m.group(3) else ("bounded", None)
             if line.startswith("# check:"):
                 for tok in line.split(":", 1)[1].split():
                     k, _, v = tok.partition("=")
@@ -129,6 +131,9 @@ def run_case(path, out_root):
         ok = p.returncode == 2 and named and not os.path.exists(out)
         return ok, [f"exit {p.returncode}, names {key}: {named}, output written: "
                     f"{os.path.exists(out)}"]
+    if kind == "stopped":
+        said = re.search(key, p.stdout + p.stderr) is not None
+        return p.returncode == 1 and said, [f"exit {p.returncode}, says '{key}': {said}"]
     if p.returncode != 0:
         return False, [f"exit {p.returncode}: {p.stderr.strip().splitlines()[-1:]}"]
     with open(path, "rb") as f:

@@ -125,6 +125,7 @@ TEST(Swap, SolidRunawayIsReportedWithParticleAndStep) {
   const std::string out = fresh_out_dir("runaway");
   const RunResult r = run_scene(root_path("tests/scenes/runaway.toml"), out);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("particle 0 ran away to x = ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("solid: particle 0 moves "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" times its radius per substep"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("at step "), std::string::npos) << r.output;
 }
