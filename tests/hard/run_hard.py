@@ -12,6 +12,7 @@ usage: /usr/bin/python3 tests/hard/run_hard.py OUT_DIR [SCENE ...]   (default: e
                                box) stays within TOL (default 1e-10) of the first snapshot's,
                                relative
       speed_below=U            no fluid speed in any snapshot above U (m/s)
+      particle_speed_below=U   no particle speed in particles.h5 above U (m/s)
       probe_max_below=R        no probe pressure above R times the largest inlet pressure
       all_bonds_break          one failure per bond that was not pre-cracked, and the fluid
                                opened exactly that many channels
@@ -95,6 +96,12 @@ def check_speed(out, scene, limit):
     return top <= limit, f"max speed {top:.4g} m/s (bound {limit:g})"
 
 
+def check_particle_speed(out, scene, limit):
+    with h5py.File(os.path.join(out, "particles.h5"), "r") as f:
+        top = float(np.linalg.norm(f["velocity"][()], axis=-1).max())
+    return top <= limit, f"max particle speed {top:.4g} m/s (bound {limit:g})"
+
+
 def check_probe(out, scene, ratio):
     p_in = max(i["pressure"] for i in scene["fluid"]["inlets"] if i.get("type") == "pressure")
     with h5py.File(os.path.join(out, "probes.h5"), "r") as f:
@@ -116,6 +123,7 @@ def check_bonds(out, scene, _):
 
 
 CHECKS = {"finite": check_finite, "mass": check_mass, "speed_below": check_speed,
+          "particle_speed_below": check_particle_speed,
           "probe_max_below": check_probe, "all_bonds_break": check_bonds}
 
 
