@@ -89,6 +89,43 @@ void scene_fail(const SolidScene& s, const std::string& key, const std::string& 
   throw scene::SceneError(s.file + ": key '" + key + "': " + what);
 }
 
+double Model::stability_estimate(std::string& stiffest) const {
+  std::vector<double> k(bodies.size(), 0.0);
+  double zeta = 0.0;
+  for (const auto& e : effects) {
+    e->add_stiffness(bodies, k);
+    zeta = std::max(zeta, e->damping_ratio());
+  }
+  std::size_t where = 0;
+  double dt = spring_critical_dt(bodies, k, zeta, where);
+  stiffest = dt < kNoLimit ? "the springs on " + keys[where] : std::string("none");
+  for (const auto& e : effects)
+    if (const double c = e->critical_dt(bodies); c < dt) {
+      dt = c;
+      stiffest = e->name();
+    }
+  return dt;
+}
+
+std::string Model::recheck_stability(std::int64_t step) {
+  std::size_t touching = 0;
+  for (const auto& e : effects) touching += e->active_points();
+  // A few more points in a large packing change little; redo it on a 5 % rise.
+  if (touching <= most_contacts + most_contacts / 20) return "";
+  most_contacts = touching;
+  std::string stiffest;
+  const double now = stability_estimate(stiffest);
+  const bool worse = now < critical;
+  critical = std::min(critical, now);
+  if (!worse || substep <= now) return "";
+  std::ostringstream os;
+  os << "solid: warning: at step " << step << " the stability estimate fell to " << now << " s ("
+     << stiffest << ", " << touching << " contact points touching): the substep " << substep
+     << " s exceeds it; raise solid.substeps by a factor of at least "
+     << std::ceil(100.0 * substep / now) / 100.0;
+  return os.str();
+}
+
 std::unique_ptr<Model> build_model(const SolidScene& s) {
   auto m = std::make_unique<Model>();
   m->sample = add_scene_bodies(s, m->bodies, m->keys);
@@ -100,21 +137,8 @@ std::unique_ptr<Model> build_model(const SolidScene& s) {
   for (const auto& build : solid.builders) m->effects.push_back(build(*m));
   if (m->sample) describe_sample(*m);
   m->substep = s.run.dt / solid.substeps;
-  std::vector<double> k(m->bodies.size(), 0.0);
-  double zeta = 0.0;
-  for (const auto& e : m->effects) {
-    e->add_stiffness(m->bodies, k);
-    zeta = std::max(zeta, e->damping_ratio());
-  }
-  std::size_t where = 0;
-  m->critical = spring_critical_dt(m->bodies, k, zeta, where);
-  std::string stiffest =
-      m->critical < kNoLimit ? "the springs on " + m->keys[where] : std::string("none");
-  for (const auto& e : m->effects)
-    if (const double c = e->critical_dt(m->bodies); c < m->critical) {
-      m->critical = c;
-      stiffest = e->name();
-    }
+  std::string stiffest;
+  m->critical = m->stability_estimate(stiffest);
   std::ostringstream os;
   os << "solid: " << m->bodies.size() << " particles, " << m->bonds.size() << " bonds, substep "
      << m->substep << " s (" << solid.substeps << " per coupled step), stability estimate "

@@ -23,6 +23,14 @@ struct Model {
   double critical = 0.0;              // s, stability estimate of the stiffest contact or bond
   std::vector<std::string> log;       // lines for the run log (sizes, thresholds, stability)
   std::optional<SampleModel> sample;  // the scene's [solid.sample], meshed
+  std::size_t most_contacts = 0;      // most contact points touching at once so far
+
+  // The stability estimate for the bodies as they are now (s); stiffest names what limits it.
+  double stability_estimate(std::string& stiffest) const;
+  // Redoes the estimate when more contact points touch than ever before, by 5 % (contacts that form
+  // after t = 0: a denser packing is stiffer than the start). Returns a warning naming the step
+  // when the substep has come to exceed it, else an empty string.
+  std::string recheck_stability(std::int64_t step);
 };
 
 // Bodies of the scene's particle tables (spheres, prisms, boxes, prism grids, the sample), in

@@ -123,6 +123,7 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
       ep.publish(kKinematics, make_kinematics(ep.run_id(), n, bodies, broken));
       if (coupled) read_hydro(session.await<porefrac::hydro_t>(kHydro, n), bodies, model.hydro);
       advance(model, cmd.time, dt, solid.substeps);
+      if (const std::string w = model.recheck_stability(n); !w.empty()) std::cout << w << std::endl;
       if (auto where = find_blowup(bodies, scene.domain.size, dt / solid.substeps, n);
           !where.empty())
         session.blowup(n, where);

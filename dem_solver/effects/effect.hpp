@@ -39,6 +39,9 @@ class Effect {
   virtual double damping_ratio() const { return 0.0; }
   // Any other limit on the substep (s); kNoLimit when it imposes none.
   virtual double critical_dt(const Bodies&) const { return kNoLimit; }
+  // Contact points touching after the last substep; their number growing is what makes the
+  // stability estimate worth redoing during the run.
+  virtual std::size_t active_points() const { return 0; }
   // A line for the end-of-run log (empty: nothing to say).
   virtual std::string report() const { return {}; }
 };

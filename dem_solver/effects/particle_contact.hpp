@@ -20,7 +20,7 @@ class ParticleContactEffect final : public Effect {
   void add_stiffness(const Bodies& b, std::vector<double>& k) const override;
   double damping_ratio() const override { return law_->damping_ratio(); }
   const NeighborList& neighbors() const { return list_; }
-  std::size_t active_points() const;
+  std::size_t active_points() const override;
   // How often the candidate feature pairs were found (for tests and diagnostics).
   long candidate_builds() const { return candidate_builds_; }
   double feature_margin() const { return margin_; }

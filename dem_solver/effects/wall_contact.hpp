@@ -17,7 +17,7 @@ class WallContactEffect final : public Effect {
   void add_stiffness(const Bodies& b, std::vector<double>& k) const override;
   double damping_ratio() const override { return law_->damping_ratio(); }
   // Contact points of the last substep (for tests and diagnostics).
-  std::size_t active_points() const;
+  std::size_t active_points() const override;
 
  private:
   std::vector<Wall> walls_;

@@ -6,6 +6,7 @@ usage: /usr/bin/python3 tests/hard/run_hard.py OUT_DIR [SCENE ...]   (default: e
   # expect: bounded            the run ends with status 0 and passes its checks
   # expect: refused KEY        exit status 2, a message naming 'KEY', nothing written
   # expect: stopped REGEX      exit status 1 (the run stopped itself) with REGEX in its output
+  # says: REGEX               a bounded run prints REGEX (run.sh's output or a log in its folder)
   # check: NAME[=VALUE] ...    checks of a bounded run:
       finite                   every number in the run's HDF5 output is finite
       mass[=TOL]               the fluid's mass (sum of the pressure over the cells, a closed
@@ -35,6 +36,7 @@ SCENES = os.path.join(ROOT, "tests", "scenes", "hard")
 
 def header(path):
     expect, checks = None, {}
+    says = []
     with open(path) as f:
         for line in f:
             if not line.startswith("#"):
@@ -43,12 +45,16 @@ def header(path):
             if m:
                 expect = ("refused", m.group(2)) if m.group(2) else \
                     ("stopped", m.group(3)) if m.group(3) else ("bounded", None)
+            if line.startswith("# says:"):
+                says.append(line.split(":", 1)[1].strip())
             if line.startswith("# check:"):
                 for tok in line.split(":", 1)[1].split():
                     k, _, v = tok.partition("=")
                     checks[k] = float(v) if v else None
     if expect is None:
         raise SystemExit(f"run_hard: {path}: no '# expect:' line")
+    if says:
+        checks["says"] = says
     return expect, checks
 
 
@@ -102,6 +108,16 @@ def check_particle_speed(out, scene, limit):
     return top <= limit, f"max particle speed {top:.4g} m/s (bound {limit:g})"
 
 
+def check_says(out, scene, patterns, printed=""):
+    text = printed
+    for log in glob.glob(os.path.join(out, "*.log")):
+        with open(log) as f:
+            text += f.read()
+    missing = [p for p in patterns if re.search(p, text) is None]
+    return not missing, "prints " + ", ".join(f"'{p}'" for p in patterns) + \
+        (f"; missing {missing}" if missing else "")
+
+
 def check_probe(out, scene, ratio):
     p_in = max(i["pressure"] for i in scene["fluid"]["inlets"] if i.get("type") == "pressure")
     with h5py.File(os.path.join(out, "probes.h5"), "r") as f:
@@ -146,7 +162,8 @@ def run_case(path, out_root):
         return False, [f"exit {p.returncode}: {p.stderr.strip().splitlines()[-1:]}"]
     with open(path, "rb") as f:
         scene = tomllib.load(f)
-    results = [CHECKS[k](out, scene, v) for k, v in checks.items()]
+    results = [check_says(out, scene, v, p.stdout + p.stderr) if k == "says" else
+               CHECKS[k](out, scene, v) for k, v in checks.items()]
     return all(ok for ok, _ in results), [msg for _, msg in results]
 
 
