@@ -124,6 +124,9 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
       if (coupled) read_hydro(session.await<porefrac::hydro_t>(kHydro, n), bodies, model.hydro);
       advance(model, cmd.time, dt, solid.substeps);
       if (const std::string w = model.recheck_stability(n); !w.empty()) std::cout << w << std::endl;
+      for (const auto& e : model.effects)
+        if (const std::string deep = e->deep_overlap(bodies); !deep.empty())
+          session.blowup(n, "solid: at step " + std::to_string(n) + ", " + deep);
       if (auto where = find_blowup(bodies, scene.domain.size, dt / solid.substeps, n);
           !where.empty())
         session.blowup(n, where);

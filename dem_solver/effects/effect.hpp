@@ -42,6 +42,10 @@ class Effect {
   // Contact points touching after the last substep; their number growing is what makes the
   // stability estimate worth redoing during the run.
   virtual std::size_t active_points() const { return 0; }
+  // What is wrong, as a sentence, when a contact since the last call has overlapped by more
+  // than the radius of its shells (cores or centres inside each other: the contact's geometry
+  // no longer means anything); empty otherwise. Resets the record.
+  virtual std::string deep_overlap(const Bodies&) { return {}; }
   // A line for the end-of-run log (empty: nothing to say).
   virtual std::string report() const { return {}; }
 };

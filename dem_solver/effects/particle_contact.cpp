@@ -1,6 +1,7 @@
 #include "effects/particle_contact.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "contact/law_registry.hpp"
 #include "contact/linear_spring.hpp"
@@ -138,6 +139,7 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
   torque_i_.resize(active_.size());
   torque_j_.resize(active_.size());
   touching_.resize(active_.size());
+  depth_.assign(active_.size(), 0.0);
   // The linear spring without a virtual call per point.
   const auto* linear = dynamic_cast<const LinearSpring*>(law_.get());
 #pragma omp parallel for schedule(dynamic, 64) if (parallel_)
@@ -156,6 +158,8 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
       springs_[p].clear();
       continue;
     }
+    if (const double shell = std::min(b.radius[i], b.radius[j]); shell > 0.0)
+      for (const auto& c : s.points) depth_[a] = std::max(depth_[a], c.overlap / shell);
     const double inv = b.inverse_mass(i) + b.inverse_mass(j);
     const double m = inv > 0.0 ? 1.0 / inv : 0.0;
     if (linear) {
@@ -179,11 +183,25 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
   for (long a = 0; a < na; ++a) {
     if (!touching_[a]) continue;  // adds nothing
     const auto [i, j] = pairs[active_[a]];
+    if (depth_[a] > deepest_.depth) deepest_ = {i, j, depth_[a]};
     loads.force[i] += force_[a];
     loads.force[j] -= force_[a];
     loads.torque[i] += torque_i_[a];
     loads.torque[j] += torque_j_[a];
   }
+}
+
+std::string ParticleContactEffect::deep_overlap(const Bodies& b) {
+  const Deepest d = deepest_;
+  deepest_ = {};
+  if (d.depth <= 1.0) return "";
+  char what[240];
+  std::snprintf(what, sizeof what,
+                "particles %d and %d overlapped by %.3g times the smaller shell radius "
+                "(cores or centres inside each other): the contact is too soft for the impact; "
+                "raise solid.contact.normal_stiffness",
+                b.id[d.i], b.id[d.j], d.depth);
+  return what;
 }
 
 void ParticleContactEffect::add_stiffness(const Bodies& b, std::vector<double>& k) const {

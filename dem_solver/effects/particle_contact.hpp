@@ -21,6 +21,7 @@ class ParticleContactEffect final : public Effect {
   double damping_ratio() const override { return law_->damping_ratio(); }
   const NeighborList& neighbors() const { return list_; }
   std::size_t active_points() const override;
+  std::string deep_overlap(const Bodies& b) override;
   // How often the candidate feature pairs were found (for tests and diagnostics).
   long candidate_builds() const { return candidate_builds_; }
   double feature_margin() const { return margin_; }
@@ -48,6 +49,11 @@ class ParticleContactEffect final : public Effect {
   // Per active pair: force on i (j gets -force), torques, whether it has contact points.
   std::vector<Vec3> force_, torque_i_, torque_j_;
   std::vector<char> touching_;
+  std::vector<double> depth_;  // per active pair: deepest overlap / the smaller shell radius
+  struct Deepest {
+    int i = -1, j = -1;
+    double depth = 0.0;
+  } deepest_;  // since the last deep_overlap()
 };
 
 // Reader for effects/registry.cpp: [solid.contact] with the law (law, default linear_spring,

@@ -1,6 +1,7 @@
 #include "effects/wall_contact.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "contact/law_registry.hpp"
 #include "parallel.hpp"
@@ -24,6 +25,7 @@ WallContactEffect::WallContactEffect(std::vector<Wall> walls, const ContactLaw& 
 void WallContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) {
   world_.update(b, false);  // vertices only
   springs_.resize(b.size());
+  depth_.resize(b.size(), 0.0);
   const long n = static_cast<long>(b.size());
 #pragma omp parallel for schedule(dynamic, 64) if (worth_parallel(n, kWallBodyNs))
   for (long i = 0; i < n; ++i) {
@@ -38,6 +40,7 @@ void WallContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) 
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     const double m = b.mass[i];
     for (const auto& c : points) {
+      if (b.radius[i] > 0.0) depth_[i] = std::max(depth_[i], c.overlap / b.radius[i]);
       Vec3 xi = find_spring(springs_[i], c.key);
       const Vec3 fc = law_->force(c, point_velocity(b, i, c.point), m, step.dt, xi);
       f += fc;
@@ -64,6 +67,22 @@ void WallContactEffect::add_stiffness(const Bodies& b, std::vector<double>& k) c
       wall_contacts(touch, w, i, walls_[n], static_cast<int>(n), points);
     k[i] += spring * static_cast<double>(std::max<std::size_t>(1, points.size()));
   }
+}
+
+std::string WallContactEffect::deep_overlap(const Bodies& b) {
+  std::size_t worst = 0;
+  for (std::size_t i = 1; i < depth_.size(); ++i)
+    if (depth_[i] > depth_[worst]) worst = i;
+  const double d = depth_.empty() ? 0.0 : depth_[worst];
+  std::fill(depth_.begin(), depth_.end(), 0.0);
+  if (d <= 1.0) return "";
+  char what[200];
+  std::snprintf(what, sizeof what,
+                "particle %d overlapped a wall by %.3g times its shell radius (its core "
+                "or centre beyond the wall): the wall is too soft for the impact; raise "
+                "solid.wall_stiffness",
+                b.id[worst], d);
+  return what;
 }
 
 std::size_t WallContactEffect::active_points() const {

@@ -18,12 +18,14 @@ class WallContactEffect final : public Effect {
   double damping_ratio() const override { return law_->damping_ratio(); }
   // Contact points of the last substep (for tests and diagnostics).
   std::size_t active_points() const override;
+  std::string deep_overlap(const Bodies& b) override;
 
  private:
   std::vector<Wall> walls_;
   std::unique_ptr<ContactLaw> law_;
   WorldShapes world_;
   std::vector<std::vector<Spring>> springs_;  // per body, sorted by key
+  std::vector<double> depth_;                 // per body: deepest overlap / its radius, so far
 };
 
 // Reader for effects/registry.cpp: the wall law (wall_law, default linear_spring, with
