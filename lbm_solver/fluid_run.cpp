@@ -115,6 +115,12 @@ void check_particle_speed(const ParticleMap& particles, const porefrac::kinemati
   }
 }
 
+bool finite_load(const LinkLoad& l) {
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(l.force[a]) || !std::isfinite(l.torque[a])) return false;
+  return true;
+}
+
 bool due(std::int64_t n, std::int64_t every) {
   return every > 0 && n % every == 0;
 }
@@ -211,6 +217,12 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
                               (where.empty() ? "out-of-band state during the update" : where));
       }
       average_loads(raw, n == 0 || !fluid.average_force ? raw : previous, published);
+      // The solid would reject a non-finite HYDRO and wait for a valid one: report it here.
+      for (std::size_t i = 0; i < published.size(); ++i)
+        if (!finite_load(published[i]))
+          session.blowup(n, "fluid: non-finite hydrodynamic load on particle " +
+                                std::to_string(particles.ids()[i]) + " at step " +
+                                std::to_string(n));
       previous.swap(raw);
       if (coupled)
         ep.publish(transport::channel::kHydro,
