@@ -158,8 +158,7 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
       springs_[p].clear();
       continue;
     }
-    if (const double shell = std::min(b.radius[i], b.radius[j]); shell > 0.0)
-      for (const auto& c : s.points) depth_[a] = std::max(depth_[a], c.overlap / shell);
+    for (const auto& c : s.points) depth_[a] = std::max(depth_[a], c.overlap);
     const double inv = b.inverse_mass(i) + b.inverse_mass(j);
     const double m = inv > 0.0 ? 1.0 / inv : 0.0;
     if (linear) {
@@ -183,7 +182,9 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
   for (long a = 0; a < na; ++a) {
     if (!touching_[a]) continue;  // adds nothing
     const auto [i, j] = pairs[active_[a]];
-    if (depth_[a] > deepest_.depth) deepest_ = {i, j, depth_[a]};
+    if (const double shell = std::min(b.radius[i], b.radius[j]);
+        depth_[a] > shell && depth_[a] > deepest_.depth * shell)
+      deepest_ = {i, j, depth_[a] / shell};
     loads.force[i] += force_[a];
     loads.force[j] -= force_[a];
     loads.torque[i] += torque_i_[a];
@@ -194,7 +195,7 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
 std::string ParticleContactEffect::deep_overlap(const Bodies& b) {
   const Deepest d = deepest_;
   deepest_ = {};
-  if (d.depth <= 1.0) return "";
+  if (d.i < 0) return "";
   char what[240];
   std::snprintf(what, sizeof what,
                 "particles %d and %d overlapped by %.3g times the smaller shell radius "

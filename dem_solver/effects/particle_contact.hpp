@@ -49,11 +49,11 @@ class ParticleContactEffect final : public Effect {
   // Per active pair: force on i (j gets -force), torques, whether it has contact points.
   std::vector<Vec3> force_, torque_i_, torque_j_;
   std::vector<char> touching_;
-  std::vector<double> depth_;  // per active pair: deepest overlap / the smaller shell radius
+  std::vector<double> depth_;  // per active pair: its deepest overlap, m
   struct Deepest {
     int i = -1, j = -1;
-    double depth = 0.0;
-  } deepest_;  // since the last deep_overlap()
+    double depth = 0.0;  // overlap / the smaller shell radius, beyond 1 only
+  } deepest_;            // since the last deep_overlap()
 };
 
 // Reader for effects/registry.cpp: [solid.contact] with the law (law, default linear_spring,
