@@ -31,7 +31,8 @@ LockStepClock::LockStepClock(const scene::RunScene& scene, const process::Proces
 }
 
 void LockStepClock::await_hellos() {
-  // A solver may take long to set up (a large lattice, a mesh) while it beats.
+  // A solver may take long to set up (a large lattice, a mesh); the solid beats only once its
+  // scene is read and meshed, within the start limit (or the stall timeout, when longer).
   const double t0 = now_s();
   for (const auto& role : scene_.roles()) {
     porefrac::hello_t h;
@@ -40,7 +41,8 @@ void LockStepClock::await_hellos() {
       h = ep_.await<porefrac::hello_t>(
           ch::hello(role), ch::kOnce, std::numeric_limits<double>::infinity(), [&] {
             trouble =
-                transport::peer_silence(heartbeat_, role, live_.heartbeat_timeout, now_s() - t0);
+                transport::peer_silence(heartbeat_, role, live_.heartbeat_timeout, now_s() - t0,
+                                        std::max(transport::kStartLimit, live_.stall_timeout));
             return !trouble.empty();
           });
     } catch (const transport::AwaitFailed&) {

@@ -15,6 +15,7 @@ namespace ch = transport::channel;
 namespace {
 
 constexpr std::int64_t kNothing = -2;  // below every step and below ch::kOnce
+constexpr double kFluidSilence = 5.0;  // s without the fluid's heartbeat: it has stopped
 
 struct FluidFailed {
   std::string why;
@@ -71,7 +72,8 @@ class Replayer {
     if (!fresh && step <= last->second) return;  // a resent copy, or a second once-message
     last->second = step;
     if constexpr (std::is_same_v<T, porefrac::step_t>) {
-      if (ev.channel == ch::kStep) wait_for_fluid();
+      // The recorded ABORT, too, follows the fluid's end of the step it was released for.
+      if (released_ != kNothing || ev.channel == ch::kStep) wait_for_fluid();
       if (ev.channel == ch::kAbort) aborted_ = true;
       if (ev.channel == ch::kStep) released_ = step;
     }
@@ -79,19 +81,28 @@ class Replayer {
   }
 
   // STEP 0 goes out when the fluid is listening to KINEMATICS (its HELLO), a later STEP when
-  // the fluid has finished the step before.
+  // the fluid has finished the step before. The wait ends when the fluid stops beating.
   void wait_for_fluid() {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string trouble;
+    const auto give_up = [&] {
+      const std::chrono::duration<double> waited = std::chrono::steady_clock::now() - t0;
+      trouble = transport::peer_silence(heartbeat_, "fluid", kFluidSilence, waited.count());
+      return !trouble.empty();
+    };
     try {
       if (released_ == kNothing) {
-        ep_.await<porefrac::hello_t>(ch::hello("fluid"), ch::kOnce, options_.timeout_s);
+        ep_.await<porefrac::hello_t>(ch::hello("fluid"), ch::kOnce, options_.timeout_s, give_up);
         return;
       }
-      const auto d = ep_.await<porefrac::done_t>(ch::done("fluid"), released_, options_.timeout_s);
+      const auto d =
+          ep_.await<porefrac::done_t>(ch::done("fluid"), released_, options_.timeout_s, give_up);
       if (d.health != porefrac::done_t::OK) throw FluidFailed{d.detail};
       last_done_ = d;
     } catch (const transport::AwaitFailed& f) {
+      if (!f.timed_out) throw FluidFailed{"the fluid " + trouble};
       throw FluidFailed{"no " + f.channel + " for step " + std::to_string(f.step) + " within " +
-                        std::to_string(static_cast<int>(options_.timeout_s)) + " s"};
+                        std::to_string(options_.timeout_s) + " s"};
     }
   }
 

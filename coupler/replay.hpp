@@ -6,6 +6,7 @@
 // wall-clock pace loses whatever arrives before the fluid listens, and nobody resends it. It
 // beats the coupler's heartbeat, which the fluid watches.
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -19,9 +20,11 @@ struct ReplayInputError : std::runtime_error {
 struct ReplayOptions {
   std::string log;
   std::int64_t run_id = 0;
-  std::string lcm_url;      // empty: as every process (transport::bus_url)
-  double timeout_s = 60.0;  // longest wait for one HELLO or DONE of the fluid
-  double linger_s = 5.0;    // resends are answered this long after the last event
+  std::string lcm_url;  // empty: as every process (transport::bus_url)
+  // Longest wait for one HELLO or DONE of the fluid; by default none: a fluid that stops beating
+  // for 5 s (or never beats within 30 s) ends the replay.
+  double timeout_s = std::numeric_limits<double>::infinity();
+  double linger_s = 5.0;  // resends are answered this long after the last event
 };
 
 // Returns 0 when the whole log was played, 1 when the fluid reported a blow-up or did not

@@ -42,6 +42,7 @@ fluid_pid=$!
 player_pid=$!
 wait -n -p first "$fluid_pid" "$player_pid"
 status=$?
+first="${first:-}"
 if [ "$first" = "$player_pid" ] && [ $status -ne 0 ]; then
   kill "$fluid_pid" 2>/dev/null
   wait "$fluid_pid" 2>/dev/null

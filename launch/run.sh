@@ -162,9 +162,9 @@ write_failed_summary() {  # why steps_completed
   local file=${scene//\\/\\\\} why=${1//\\/\\\\}
   file=${file//\"/\\\"}
   why=${why//\"/\\\"}
-  printf '{\n  "status": "failed",\n  "error": "%s",\n  "scene": "%s",\n  "steps_completed": %s\n}\n' \
+  { printf '{\n  "status": "failed",\n  "error": "%s",\n  "scene": "%s",\n  "steps_completed": %s\n}\n' \
     "$why" "$file" "$2" >"$out/summary.json.part" &&
-    mv "$out/summary.json.part" "$out/summary.json"
+    mv "$out/summary.json.part" "$out/summary.json"; } 2>/dev/null || rm -f "$out/summary.json.part"
 }
 last_reported_step() {
   grep -o '^step [0-9]*' "$out/coupler.log" 2>/dev/null | tail -1 | cut -d' ' -f2
@@ -233,12 +233,15 @@ stop_all
 wait "$tail_pid" 2>/dev/null
 rm -f "$out"/*.pid
 if [ $status -ne 0 ] && [ ! -s "$out/summary.json" ]; then
-  # The coupler went without a word (stopped, then killed here): the solvers' reason stands.
-  why=$(grep -h -m1 -E ": stopped: |: runtime failure: " "$out"/{solid,fluid}.log 2>/dev/null | head -1)
-  # A solver waiting for STEP n had completed n - 1.
-  next=$(grep -h -o -m1 'waiting for PF_STEP of step [0-9]*' "$out"/{solid,fluid}.log 2>/dev/null |
-    head -1 | grep -o '[0-9]*$')
-  if [ -n "$next" ]; then last=$((next - 1)); else last=$(last_reported_step); fi
+  # The coupler went without a summary (it failed to write one, or was stopped and killed
+  # here): its own last words first, else the solvers' reason.
+  why=$(grep -h -m1 -E "^coupler: (error|runtime failure): " "$out/coupler.log" 2>/dev/null)
+  [ -n "$why" ] ||
+    why=$(grep -h -m1 -E ": stopped: |: runtime failure: " "$out"/{solid,fluid}.log 2>/dev/null | head -1)
+  # A solver waiting for STEP n had completed n steps (0 .. n-1); the fewest is the run's.
+  last=$(grep -h -o -m1 'waiting for PF_STEP of step [0-9]*' "$out"/{solid,fluid}.log 2>/dev/null |
+    grep -o '[0-9]*$' | sort -n | head -1)
+  [ -n "$last" ] || last=$(last_reported_step)
   write_failed_summary "${why:-the coupler ended without a summary}" "${last:-0}"
 fi
 if [ $status -ne 0 ]; then

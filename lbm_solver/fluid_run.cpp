@@ -175,13 +175,13 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     print_channels(fluid, model->channel_solid() / fluid.channel_gamma);
   }
   std::cout << "fluid: " << model->boundary_links() << " boundary links\n";
-  FieldWriter writer(options.out, output_window(fluid), fluid.dx);
-  ProbeWriter probes(options.out, fluid.probes, units);
-  std::vector<LinkLoad> raw, previous, published;
-  const std::size_t n_particles = particles.ids().size();
-  std::size_t opened = 0;    // flow channels opened by broken bonds
-  bool warned_fast = false;  // a particle has passed the Mach bound
-  try {
+  try {  // an output that cannot be written is reported to the coupler
+    FieldWriter writer(options.out, output_window(fluid), fluid.dx);
+    ProbeWriter probes(options.out, fluid.probes, units);
+    std::vector<LinkLoad> raw, previous, published;
+    const std::size_t n_particles = particles.ids().size();
+    std::size_t opened = 0;    // flow channels opened by broken bonds
+    bool warned_fast = false;  // a particle has passed the Mach bound
     for (std::int64_t n = 0;; ++n) {
       const porefrac::step_t cmd = session.next_step(n);
       if (fluid.pressure_ramp > 0.0)

@@ -43,8 +43,9 @@ class Effect {
   // stability estimate worth redoing during the run.
   virtual std::size_t active_points() const { return 0; }
   // What is wrong, as a sentence, when a contact since the last call has overlapped by more
-  // than the radius of its shells (cores or centres inside each other: the contact's geometry
-  // no longer means anything); empty otherwise. Resets the record.
+  // than the thinner shell radius (a sphere's radius, a spheropolyhedron's dilation radius:
+  // past the rounded shell into a core, or a centre inside the other sphere or beyond a
+  // wall); empty otherwise. Resets the record.
   virtual std::string deep_overlap(const Bodies&) { return {}; }
   // A line for the end-of-run log (empty: nothing to say).
   virtual std::string report() const { return {}; }

@@ -182,9 +182,13 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
   for (long a = 0; a < na; ++a) {
     if (!touching_[a]) continue;  // adds nothing
     const auto [i, j] = pairs[active_[a]];
-    if (const double shell = std::min(b.radius[i], b.radius[j]);
-        depth_[a] > shell && depth_[a] > deepest_.depth * shell)
-      deepest_ = {i, j, depth_[a] / shell};
+    // Past the thinner shell: into a core (whose rounded shell models the contact), or a
+    // sphere's centre inside the other sphere. Contact laws and their stability hold well
+    // inside it; the bonded bar at 0.97 x its stability estimate passes it (3.35 R) on its way
+    // to speeds of 120 m/s, which no other check sees.
+    const double limit = std::min(b.radius[i], b.radius[j]);
+    if (depth_[a] > limit && depth_[a] > deepest_.depth * limit)
+      deepest_ = {i, j, depth_[a] / limit};
     loads.force[i] += force_[a];
     loads.force[j] -= force_[a];
     loads.torque[i] += torque_i_[a];
@@ -196,11 +200,12 @@ std::string ParticleContactEffect::deep_overlap(const Bodies& b) {
   const Deepest d = deepest_;
   deepest_ = {};
   if (d.i < 0) return "";
-  char what[240];
+  char what[400];
   std::snprintf(what, sizeof what,
-                "particles %d and %d overlapped by %.3g times the smaller shell radius "
-                "(cores or centres inside each other): the contact is too soft for the impact; "
-                "raise solid.contact.normal_stiffness",
+                "particles %d and %d overlapped by %.3g times the thinner shell radius (past "
+                "a rounded shell into a core, or a centre inside the other sphere): the "
+                "contact is too soft for the impact, or the substep too long; raise "
+                "solid.contact.normal_stiffness or solid.substeps",
                 b.id[d.i], b.id[d.j], d.depth);
   return what;
 }

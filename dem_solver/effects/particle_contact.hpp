@@ -52,7 +52,7 @@ class ParticleContactEffect final : public Effect {
   std::vector<double> depth_;  // per active pair: its deepest overlap, m
   struct Deepest {
     int i = -1, j = -1;
-    double depth = 0.0;  // overlap / the smaller shell radius, beyond 1 only
+    double depth = 0.0;  // overlap / the thinner shell radius, beyond 1 only
   } deepest_;            // since the last deep_overlap()
 };
 

@@ -76,7 +76,7 @@ std::string WallContactEffect::deep_overlap(const Bodies& b) {
   const double d = depth_.empty() ? 0.0 : depth_[worst];
   std::fill(depth_.begin(), depth_.end(), 0.0);
   if (d <= 1.0) return "";
-  char what[200];
+  char what[320];
   std::snprintf(what, sizeof what,
                 "particle %d overlapped a wall by %.3g times its shell radius (its core "
                 "or centre beyond the wall): the wall is too soft for the impact; raise "

@@ -122,9 +122,10 @@ void write_fields(const std::string& path, const std::vector<FieldArray>& fields
   const std::string tmp = path + ".part";
   hid_t f = create_file(tmp);
   hid_t dcpl = untimed_dcpl();
-  int failed = -1;  // errno of the first failure
+  int failed = -1;  // errno of the first failure (0: HDF5 gave no system reason)
   const auto check = [&](herr_t rc) {
     if (rc < 0 && failed < 0) failed = errno;
+    errno = 0;  // each call is judged by what it sets itself
   };
   errno = 0;
   for (const auto& a : fields) {
@@ -144,8 +145,11 @@ void write_fields(const std::string& path, const std::vector<FieldArray>& fields
     errno = failed;
     throw write_error(path);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw write_error(path + " (renaming " + tmp + ")");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const auto e = write_error(path + " (renaming " + tmp + ")");
+    std::remove(tmp.c_str());
+    throw e;
+  }
 }
 
 std::vector<double> read_doubles(const std::string& path, const std::string& name,

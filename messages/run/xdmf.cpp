@@ -26,7 +26,11 @@ void replace_file(const std::string& path, const std::string& text) {
     throw std::runtime_error("cannot write " + path +
                              (e != 0 ? std::string(": ") + std::strerror(e) : std::string()));
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + ": " + std::strerror(e));
+  }
 }
 
 const char* kHeader =

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -52,7 +53,9 @@ void Heartbeat::loop() {
       next = now + period;
     }
     const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(next - now).count();
-    lcm_.handleTimeout(static_cast<int>(std::clamp<long long>(ms, 1, 50)));
+    // A receive error must not turn this loop into a spin: beats go on, at their pace.
+    if (lcm_.handleTimeout(static_cast<int>(std::clamp<long long>(ms, 1, 50))) < 0)
+      std::this_thread::sleep_until(std::min(next, Clock::now() + std::chrono::milliseconds(50)));
   }
 }
 
@@ -100,14 +103,17 @@ bool Heartbeat::left(const std::string& role) const {
 }
 
 std::string peer_silence(const Heartbeat& hb, const std::string& role, double heartbeat_timeout,
-                         double waited_s) {
+                         double waited_s, double start_limit_s) {
   if (hb.left(role)) return "exited before the end of the run";
   const auto silent = hb.silent_for(role);
-  const double limit = silent ? heartbeat_timeout : kStartLimit;
+  const double limit = silent ? heartbeat_timeout : start_limit_s;
   if ((silent ? *silent : waited_s) <= limit) return "";
   char text[112];
-  std::snprintf(text, sizeof text, "fell silent: no heartbeat for %g s (stopped, or cut off)%s",
-                limit, silent ? "" : " since it was expected");
+  if (silent)
+    std::snprintf(text, sizeof text, "fell silent: no heartbeat for %g s (stopped, or cut off)",
+                  limit);
+  else
+    std::snprintf(text, sizeof text, "was never heard from: no heartbeat within %g s", limit);
   return text;
 }
 

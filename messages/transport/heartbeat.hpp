@@ -69,13 +69,15 @@ class Heartbeat {
   std::thread thread_;
 };
 
-// How long a process may take from its start to its first heartbeat reaching a peer.
+// How long a process may take from its start to its first heartbeat reaching a peer, by
+// default (a solid reads and meshes its scene before it beats; a stall timeout above this
+// extends it).
 inline constexpr double kStartLimit = 30.0;
 
-// What is wrong with a watched peer, as the end of a sentence ("fell silent: ...", "exited
-// before the end of the run"); empty while it beats. waited_s: how long the caller has waited
-// for it; a peer never heard counts as silent once that passes kStartLimit.
+// What is wrong with a watched peer, as the end of a sentence ("fell silent: ...", "was never
+// heard from: ...", "exited before the end of the run"); empty while it beats. waited_s: how
+// long the caller has waited for it; a peer never heard counts as gone after start_limit_s.
 std::string peer_silence(const Heartbeat& hb, const std::string& role, double heartbeat_timeout,
-                         double waited_s);
+                         double waited_s, double start_limit_s = kStartLimit);
 
 }  // namespace porefrac::transport

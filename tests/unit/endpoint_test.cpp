@@ -195,7 +195,7 @@ TEST(Heartbeat, PeersAreHeardUntilTheyLeaveAndOtherRunsAreNot) {
   // Never heard: silent only once the start limit has passed.
   EXPECT_EQ(transport::peer_silence(coupler, "solid", 5.0, 1.0), "");
   EXPECT_NE(transport::peer_silence(coupler, "solid", 5.0, transport::kStartLimit + 1.0)
-                .find("fell silent"),
+                .find("was never heard from: no heartbeat within 30 s"),
             std::string::npos);
   {
     Heartbeat solid(kUrl, 31, "solid", {"coupler"});
