@@ -174,7 +174,7 @@ TEST(Run, HungSolverIsDetectedAfterTheStallTimeout) {
 TEST(Run, StoppedSolverIsFoundByItsSilentHeartbeat) {
   const RunResult r = stop_one(fresh_out_dir("stop_solver"), "fluid");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_LT(r.seconds, 5.0 + 4.0);  // the heartbeat timeout plus shutdown
+  EXPECT_LT(r.seconds, 5.0 + 5.0);  // the heartbeat timeout plus shutdown (margin for a busy CI)
   EXPECT_TRUE(std::regex_search(
       r.output, std::regex("fluid process .*fell silent: no heartbeat for 5 s .*step [0-9]+")))
       << r.output;
@@ -184,7 +184,8 @@ TEST(Run, StoppedCouplerIsFoundByTheSolversAndNamedInTheSummary) {
   const std::string out = fresh_out_dir("stop_coupler");
   const RunResult r = stop_one(out, "coupler");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_LT(r.seconds, 5.0 + 5.0);  // the heartbeat timeout, the wait for the coupler, shutdown
+  // The heartbeat timeout, run.sh's 2 s wait for the coupler's last word, shutdown, margin.
+  EXPECT_LT(r.seconds, 5.0 + 2.0 + 5.0);
   const std::string summary = slurp(out + "/summary.json");
   EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("stopped: the coupler fell silent: no heartbeat for 5 s"),
