@@ -15,7 +15,6 @@ namespace ch = transport::channel;
 namespace {
 
 constexpr std::int64_t kNothing = -2;  // below every step and below ch::kOnce
-constexpr double kFluidSilence = 5.0;  // s without the fluid's heartbeat: it has stopped
 
 struct FluidFailed {
   std::string why;
@@ -60,8 +59,7 @@ class Replayer {
   void forward(const lcm::LogEvent& ev) {
     const std::size_t size = ev.datalen > 0 ? static_cast<std::size_t>(ev.datalen) : 0;
     T msg{};
-    std::string why = transport::check_encoding<T>(ev.data, size);
-    if (why.empty()) why = transport::decode_checked(msg, ev.data, size);
+    std::string why = transport::decode_untrusted(msg, ev.data, size);
     if (why.empty()) why = transport::validate(msg);
     if (!why.empty())
       throw ReplayInputError("event " + std::to_string(ev.eventnum) + " of " + options_.log +
@@ -87,7 +85,8 @@ class Replayer {
     std::string trouble;
     const auto give_up = [&] {
       const std::chrono::duration<double> waited = std::chrono::steady_clock::now() - t0;
-      trouble = transport::peer_silence(heartbeat_, "fluid", kFluidSilence, waited.count());
+      trouble = transport::peer_silence(heartbeat_, "fluid",
+                                        transport::Liveness{}.heartbeat_timeout, waited.count());
       return !trouble.empty();
     };
     try {

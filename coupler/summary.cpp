@@ -2,13 +2,13 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "clock.hpp"
+#include "run/write_error.hpp"
 
 namespace porefrac::coupler {
 namespace {
@@ -73,10 +73,9 @@ bool LockStepClock::write_summary(const std::string& status, const std::string& 
   out << j.str();
   out.close();
   if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
+    const auto e = io::write_error(path);
     std::remove(tmp.c_str());
-    std::cerr << "coupler: error: cannot write " << path
-              << (e != 0 ? std::string(": ") + std::strerror(e) : std::string()) << "\n";
+    std::cerr << "coupler: error: " << e.what() << "\n";
     return false;
   }
   return true;

@@ -99,20 +99,19 @@ void check_particle_speed(const ParticleMap& particles, const porefrac::kinemati
                           transport::SolverSession& session, bool& warned) {
   const auto fast = particles.fastest();
   const double mach = fast.cells_per_step * std::sqrt(3.0);
-  const std::string who = "particle " + std::to_string(kin.id[fast.index]);
+  const bool stop = fast.cells_per_step >= kMostCellsPerStep;
+  if (!stop && (warned || mach <= f.max_mach)) return;  // the common case: nothing to say
   char what[160];
   std::snprintf(what, sizeof what,
-                "%s moves %.3g cells per step at step %lld (surface speed %.3g m/s)", who.c_str(),
-                fast.cells_per_step, static_cast<long long>(n),
+                "particle %d moves %.3g cells per step at step %lld (surface speed %.3g m/s)",
+                kin.id[fast.index], fast.cells_per_step, static_cast<long long>(n),
                 units.to_si_velocity(fast.cells_per_step));
-  if (fast.cells_per_step >= kMostCellsPerStep)
+  if (stop)
     session.blowup(n, std::string("fluid: ") + what +
                           "; the imprint needs below 0.5: lower run.dt or raise fluid.lattice.dx");
-  if (mach > f.max_mach && !warned) {
-    warned = true;
-    std::cout << "fluid: warning: " << what << ", lattice Mach " << mach
-              << " above fluid.lattice.max_mach = " << f.max_mach << "\n";
-  }
+  warned = true;
+  std::cout << "fluid: warning: " << what << ", lattice Mach " << mach
+            << " above fluid.lattice.max_mach = " << f.max_mach << "\n";
 }
 
 bool finite_load(const LinkLoad& l) {

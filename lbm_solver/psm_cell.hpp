@@ -11,9 +11,12 @@
 
 namespace porefrac::lbm {
 
-// PSM weight B(gamma, tau), seed eq. 14.
-inline double psm_weight(double gamma, double tau) {
-  return gamma * (tau - 0.5) / ((1.0 - gamma) + (tau - 0.5));
+// PSM weight B(gamma, tau), seed eq. 14; T is double or a Simd vector of them (one gamma per
+// lane, the same operations in the same order).
+template <class T>
+inline T psm_weight(T gamma, double tau) {
+  const T s(tau - 0.5);
+  return gamma * s / ((T(1.0) - gamma) + s);
 }
 
 // Velocity of a link's solid at the cell centre (lattice units): rest for a static solid.

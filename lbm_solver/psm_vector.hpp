@@ -33,9 +33,8 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
     gamma_capped[l] = std::min(1.0, gamma_sum[l]);
     rounds = std::max(rounds, n_links[l]);
   }
-  // psm_weight on all lanes at once (0 where a lane has no link, as B(0) = 0).
-  const V gamma = V::load(gamma_capped), t = V(tau - 0.5);
-  const V b_total = gamma * t / ((V(1.0) - gamma) + t), share = V(1.0) - b_total;
+  // On all lanes at once (0 where a lane has no link, as B(0) = 0).
+  const V b_total = psm_weight(V::load(gamma_capped), tau), share = V(1.0) - b_total;
   PF_UNROLL for (int q = 0; q < kQ; ++q) out[q] = fi[q] + share * delta[q];
   double centre[W][3];
   for (int l = 0; l < W; ++l) {

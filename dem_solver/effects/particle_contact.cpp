@@ -139,7 +139,7 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
   torque_i_.resize(active_.size());
   torque_j_.resize(active_.size());
   touching_.resize(active_.size());
-  depth_.assign(active_.size(), 0.0);
+  depth_.resize(active_.size());
   // The linear spring without a virtual call per point.
   const auto* linear = dynamic_cast<const LinearSpring*>(law_.get());
 #pragma omp parallel for schedule(dynamic, 64) if (parallel_)
@@ -158,7 +158,9 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
       springs_[p].clear();
       continue;
     }
-    for (const auto& c : s.points) depth_[a] = std::max(depth_[a], c.overlap);
+    double deepest = 0.0;
+    for (const auto& c : s.points) deepest = std::max(deepest, c.overlap);
+    depth_[a] = deepest;
     const double inv = b.inverse_mass(i) + b.inverse_mass(j);
     const double m = inv > 0.0 ? 1.0 / inv : 0.0;
     if (linear) {

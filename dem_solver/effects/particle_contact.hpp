@@ -49,7 +49,7 @@ class ParticleContactEffect final : public Effect {
   // Per active pair: force on i (j gets -force), torques, whether it has contact points.
   std::vector<Vec3> force_, torque_i_, torque_j_;
   std::vector<char> touching_;
-  std::vector<double> depth_;  // per active pair: its deepest overlap, m
+  std::vector<double> depth_;  // per touching active pair: its deepest overlap, m
   struct Deepest {
     int i = -1, j = -1;
     double depth = 0.0;  // overlap / the thinner shell radius, beyond 1 only

@@ -40,7 +40,7 @@ void WallContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) 
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     const double m = b.mass[i];
     for (const auto& c : points) {
-      if (b.radius[i] > 0.0) depth_[i] = std::max(depth_[i], c.overlap / b.radius[i]);
+      depth_[i] = std::max(depth_[i], c.overlap);
       Vec3 xi = find_spring(springs_[i], c.key);
       const Vec3 fc = law_->force(c, point_velocity(b, i, c.point), m, step.dt, xi);
       f += fc;
@@ -71,9 +71,12 @@ void WallContactEffect::add_stiffness(const Bodies& b, std::vector<double>& k) c
 
 std::string WallContactEffect::deep_overlap(const Bodies& b) {
   std::size_t worst = 0;
-  for (std::size_t i = 1; i < depth_.size(); ++i)
-    if (depth_[i] > depth_[worst]) worst = i;
-  const double d = depth_.empty() ? 0.0 : depth_[worst];
+  double d = 0.0;  // the deepest overlap in shell radii
+  for (std::size_t i = 0; i < depth_.size(); ++i)
+    if (b.radius[i] > 0.0 && depth_[i] > d * b.radius[i]) {
+      d = depth_[i] / b.radius[i];
+      worst = i;
+    }
   std::fill(depth_.begin(), depth_.end(), 0.0);
   if (d <= 1.0) return "";
   char what[320];

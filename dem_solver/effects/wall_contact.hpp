@@ -25,7 +25,7 @@ class WallContactEffect final : public Effect {
   std::unique_ptr<ContactLaw> law_;
   WorldShapes world_;
   std::vector<std::vector<Spring>> springs_;  // per body, sorted by key
-  std::vector<double> depth_;                 // per body: deepest overlap / its radius, so far
+  std::vector<double> depth_;                 // per body: its deepest overlap so far, m
 };
 
 // Reader for effects/registry.cpp: the wall law (wall_law, default linear_spring, with

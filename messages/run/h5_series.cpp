@@ -3,21 +3,15 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
+
+#include "run/write_error.hpp"
 
 namespace porefrac::io {
 namespace {
 
 // The errors are reported by our exceptions, one line each, not by HDF5's stack dumps.
 const bool kQuietHdf5 = (H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), true);
-
-// "cannot write PATH: No space left on device": the system's reason when there is one.
-std::runtime_error write_error(const std::string& what) {
-  const int e = errno;
-  return std::runtime_error("cannot write " + what +
-                            (e != 0 ? std::string(": ") + std::strerror(e) : std::string()));
-}
 
 hid_t create_file(const std::string& path) {
   (void)kQuietHdf5;

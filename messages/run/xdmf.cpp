@@ -2,13 +2,13 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
 #include "run/output_names.hpp"
+#include "run/write_error.hpp"
 
 namespace porefrac::io {
 namespace {
@@ -20,16 +20,10 @@ void replace_file(const std::string& path, const std::string& text) {
   std::ofstream out(tmp);
   out << text;
   out.close();
-  if (!out) {
-    const int e = errno;
+  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const auto e = write_error(path);
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path +
-                             (e != 0 ? std::string(": ") + std::strerror(e) : std::string()));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + ": " + std::strerror(e));
+    throw e;
   }
 }
 

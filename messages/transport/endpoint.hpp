@@ -159,13 +159,9 @@ class Endpoint {
       ++counters_.dropped;
       return;
     }
-    const std::size_t size = rbuf->data_size;
-    if (auto why = check_encoding<T>(rbuf->data, size, options_.limits); !why.empty()) {
-      reject(channel, why);
-      return;
-    }
     T msg{};
-    if (auto why = decode_checked(msg, rbuf->data, size); !why.empty()) {
+    if (auto why = decode_untrusted(msg, rbuf->data, rbuf->data_size, options_.limits);
+        !why.empty()) {
       reject(channel, why);
       return;
     }

@@ -71,8 +71,7 @@ void Heartbeat::on_raw(const lcm::ReceiveBuffer* rbuf, const std::string& channe
 // Untrusted like every datagram: layout, decoding, run id and contents are checked first.
 void Heartbeat::receive(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   porefrac::heartbeat_t h{};
-  std::string why = check_encoding<porefrac::heartbeat_t>(rbuf->data, rbuf->data_size);
-  if (why.empty()) why = decode_checked(h, rbuf->data, rbuf->data_size);
+  std::string why = decode_untrusted(h, rbuf->data, rbuf->data_size);
   if (why.empty() && h.run_id != run_id_) return;
   if (why.empty()) why = validate(h);
   const auto it = roles_.find(channel);

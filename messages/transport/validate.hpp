@@ -66,6 +66,15 @@ std::string decode_checked(T& msg, const void* data, std::size_t size) {
   return "";
 }
 
+// Validation steps 1-4 of PROTOCOL.md for an untrusted datagram: its layout against its size
+// and the limits, then decoding. Empty: msg holds it (its run id and contents still unchecked).
+template <class T>
+std::string decode_untrusted(T& msg, const void* data, std::size_t size,
+                             const WireLimits& limits = {}) {
+  if (auto why = check_encoding<T>(data, size, limits); !why.empty()) return why;
+  return decode_checked(msg, data, size);
+}
+
 std::string validate(const porefrac::hello_t& m);
 std::string validate(const porefrac::heartbeat_t& m);
 std::string validate(const porefrac::step_t& m);
