@@ -1,4 +1,5 @@
-add_library(porefrac_coupler_lib clock.cpp failure_log.cpp summary.cpp liveness.cpp)
+add_library(porefrac_coupler_lib clock.cpp checkpoint.cpp failure_log.cpp summary.cpp
+  liveness.cpp)
 target_include_directories(porefrac_coupler_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(porefrac_coupler_lib PUBLIC porefrac_transport porefrac_run HDF5::HDF5)
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 
@@ -151,7 +152,7 @@ void LockStepClock::report_progress(std::int64_t n, bool force) {
   if (!force && wall - last_progress_ < 1.0) return;
   last_progress_ = wall;
   const std::int64_t total = scene_.run.steps;
-  const double rate = wall > 0 ? static_cast<double>(n) / wall : 0.0;
+  const double rate = wall > 0 ? static_cast<double>(n - first_) / wall : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total - n) / rate : 0.0;
   std::printf("step %lld/%lld (%5.1f%%)  t = %.6g s  %.1f steps/s  ETA %.1f s\n",
               static_cast<long long>(n), static_cast<long long>(total), 100.0 * n / total,
@@ -159,14 +160,44 @@ void LockStepClock::report_progress(std::int64_t n, bool force) {
   std::fflush(stdout);
 }
 
+void LockStepClock::checkpoint(std::int64_t n, CheckpointPlan& plan) {
+  io::StateWriter w(io::state_path(io::checkpoint_folder(options_.out, n), "coupler"), "coupler", n,
+                    io::file_id(options_.scene));
+  failures_.save(w);
+  w.commit();
+  std::string missing;
+  if (commit_checkpoint(options_.out, n, scene_.roles(), options_.scene, missing)) {
+    std::cout << "coupler: checkpoint of step " << n << " in " << options_.out
+              << "/checkpoint (launch/run.sh --resume " << options_.out << ")" << std::endl;
+    return;
+  }
+  plan.disable();
+  std::cout << "coupler: warning: the " << missing << " solver (" << peers_[missing].executable
+            << ") wrote no checkpoint; no more are taken in this run" << std::endl;
+}
+
+std::int64_t LockStepClock::load_state() {
+  io::StateReader r(options_.resume, "coupler", io::file_id(options_.scene));
+  failures_.load(r);
+  r.finish();
+  std::cout << "coupler: resuming at step " << r.step() << " from " << options_.resume << std::endl;
+  return r.step();
+}
+
 int LockStepClock::run() {
   wall_start_ = now_s();
   try {
+    const std::int64_t first = options_.resume.empty() ? 0 : load_state();
+    first_ = first;
+    completed_ = first - 1;
+    CheckpointPlan plan(scene_.run, first);
     await_hellos();
     wall_start_ = now_s();
-    for (std::int64_t n = 0; n < scene_.run.steps; ++n) {
-      release(n, porefrac::step_t::RUN);
+    for (std::int64_t n = first; n < scene_.run.steps; ++n) {
+      const bool save = plan.due(n);
+      release(n, save ? porefrac::step_t::CHECKPOINT : porefrac::step_t::RUN);
       gather_done(n, live_.stall_timeout);
+      if (save) checkpoint(n, plan);
       collect_failures(n);
       completed_ = n;
       report_progress(n + 1, n + 1 == scene_.run.steps);
@@ -189,6 +220,9 @@ int LockStepClock::run() {
     return 1;
   }
   if (!write_summary("ok", "")) return 1;
+  // A finished run needs no checkpoint.
+  std::error_code ec;
+  std::filesystem::remove_all(options_.out + "/checkpoint", ec);
   std::cout << "coupler: run complete, " << failures_.count() << " bond failures\n";
   return 0;
 }

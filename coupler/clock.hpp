@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "checkpoint.hpp"
 #include "failure_log.hpp"
 #include "liveness.hpp"
 #include "run/process_options.hpp"
@@ -37,6 +38,10 @@ class LockStepClock {
   std::string stuck_peer(const std::vector<std::string>& pending);
   void collect_failures(std::int64_t n);
   void report_progress(std::int64_t n, bool force);
+  // The coupler's part of the checkpoint of step n (the failures of steps before n), then the
+  // commit; a solver that wrote no state turns checkpoints off with a warning.
+  void checkpoint(std::int64_t n, CheckpointPlan& plan);
+  std::int64_t load_state();  // continues from options_.resume: returns its step
   // Writes summary.json (whole, or not at all); false, with a line on stderr, when it cannot.
   bool write_summary(const std::string& status, const std::string& error) const;
 
@@ -50,6 +55,7 @@ class LockStepClock {
   std::map<std::string, porefrac::done_t> last_done_;
   std::map<std::string, std::vector<std::string>> effects_;
   std::int64_t completed_ = -1;  // last step every solver reported DONE
+  std::int64_t first_ = 0;       // the step this run started at (a resumed run: its checkpoint's)
   double wall_start_ = 0.0, last_progress_ = -1.0;
 };
 

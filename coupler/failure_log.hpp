@@ -12,6 +12,14 @@ class FailureLog {
   void append(std::int64_t step, const porefrac::failure_t& batch);
   std::int64_t count() const { return count_; }
   std::int64_t tensile() const { return tensile_; }
+  void save(io::StateWriter& out) const {
+    h5_.save(out);
+    out.put(count_), out.put(tensile_);
+  }
+  void load(io::StateReader& in) {
+    h5_.restore(in);
+    in.get(count_), in.get(tensile_);
+  }
 
  private:
   io::H5Series h5_;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "clock.hpp"
+#include "run/state_file.hpp"
 
 int main(int argc, char** argv) {
   using namespace porefrac;
@@ -12,7 +13,13 @@ int main(int argc, char** argv) {
   scene::RunScene scene;
   try {
     scene = scene::load_run_scene(options.scene);
+    // A checkpoint of another build or scene is refused before anything is written.
+    if (!options.resume.empty())
+      io::StateReader(options.resume, "coupler", io::file_id(options.scene));
   } catch (const scene::SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const io::CheckpointError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }

@@ -74,6 +74,8 @@ class Replayer {
       if (released_ != kNothing || ev.channel == ch::kStep) wait_for_fluid();
       if (ev.channel == ch::kAbort) aborted_ = true;
       if (ev.channel == ch::kStep) released_ = step;
+      // A replay is not a run to resume: the recorded checkpoints are not taken again.
+      if (msg.command == porefrac::step_t::CHECKPOINT) msg.command = porefrac::step_t::RUN;
     }
     ep_.publish(ev.channel, msg);
   }

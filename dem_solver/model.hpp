@@ -31,6 +31,10 @@ struct Model {
   // after t = 0: a denser packing is stiffer than the start). Returns a warning naming the step
   // when the substep has come to exceed it, else an empty string.
   std::string recheck_stability(std::int64_t step);
+  // Checkpoint: the bodies' motion, which bonds hold, the last hydrodynamic loads, the
+  // stability record and every effect's state. The rest is rebuilt from the scene.
+  void save(io::StateWriter& out) const;
+  void load(io::StateReader& in);
 };
 
 // Bodies of the scene's particle tables (spheres, prisms, boxes, prism grids, the sample), in

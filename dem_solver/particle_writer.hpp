@@ -18,6 +18,16 @@ class ParticleWriter {
   void write(double t, const Bodies& b, const std::vector<Vec3>& hydro_force);
   // Brings particles.xdmf up to date (also done at most every few seconds while writing).
   void write_xdmf();
+  // Checkpoint: the rows of particles.h5 so far; load writes them again into the new file.
+  void save(io::StateWriter& out) const {
+    h5_.save(out);
+    out.put(times_);
+  }
+  void load(io::StateReader& in) {
+    h5_.restore(in);
+    in.get(times_);
+    xdmf_rows_ = 0;
+  }
   // Brings particles.xdmf up to date; a failure is reported, not thrown (a destructor).
   ~ParticleWriter();
 

@@ -64,6 +64,37 @@ std::string find_blowup(const Bodies& b, const scene::Vec3& box, double h, std::
   return "";
 }
 
+// The solver's part of a checkpoint at the start of step n; returns once it is on disk whole.
+void save_state(const std::string& out, std::int64_t n, const std::string& scene_file,
+                const Model& model, const ParticleWriter& writer,
+                const std::vector<std::int32_t>& broken, long total_breaks) {
+  io::StateWriter w(io::state_path(io::checkpoint_folder(out, n), "solid"), "solid", n,
+                    io::file_id(scene_file));
+  model.save(w);
+  w.tag("particle output");
+  writer.save(w);
+  w.tag("solid run");
+  w.put(broken);
+  w.put(total_breaks);
+  w.commit();
+}
+
+// Continues from a checkpoint: returns its step.
+std::int64_t load_state(const process::ProcessOptions& options, Model& model,
+                        ParticleWriter& writer, std::vector<std::int32_t>& broken,
+                        long& total_breaks) {
+  io::StateReader r(options.resume, "solid", io::file_id(options.scene));
+  model.load(r);
+  r.tag("particle output");
+  writer.load(r);
+  r.tag("solid run");
+  r.get(broken);
+  r.get(total_breaks);
+  r.finish();
+  std::cout << "solid: resumed from " << options.resume << " at step " << r.step() << std::endl;
+  return r.step();
+}
+
 }  // namespace
 
 void advance(Model& model, double t, double dt, int substeps) {
@@ -97,7 +128,7 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
                       sm.body, sm.edges);
   }
   ParticleWriter writer(options.out, bodies.size());
-  writer.write(0.0, bodies, model.hydro.force);
+  if (options.resume.empty()) writer.write(0.0, bodies, model.hydro.force);
 
   const std::int8_t exchange =
       (coupled ? porefrac::shapes_t::LOADS : 0) | (bonded ? porefrac::shapes_t::BONDS : 0);
@@ -109,8 +140,13 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
   std::vector<std::int32_t> broken;  // bonds broken during the previous step
   long total_breaks = 0;
   try {
-    for (std::int64_t n = 0;; ++n) {
+    // SHAPES and BONDS above describe the scene at t = 0, as in the run that saved.
+    const std::int64_t first =
+        options.resume.empty() ? 0 : load_state(options, model, writer, broken, total_breaks);
+    for (std::int64_t n = first;; ++n) {
       const porefrac::step_t cmd = session.next_step(n);
+      if (cmd.command == porefrac::step_t::CHECKPOINT)
+        save_state(options.out, n, options.scene, model, writer, broken, total_breaks);
       if (cmd.command == porefrac::step_t::FINISH) {
         if (n % scene.run.output_every != 0) writer.write(cmd.time, bodies, model.hydro.force);
         writer.write_xdmf();

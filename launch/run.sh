@@ -15,6 +15,8 @@ usage: launch/run.sh [SCENE.toml] [--out DIR] [options]
                         --force is given (the default folder's previous run is replaced)
   --force               replace the previous run in DIR: only the files a run writes are
                         removed; files of your own stay
+  --resume DIR          continue the run in DIR from its last checkpoint (run.checkpoint_interval);
+                        the scene is the one that run used, the output is as if never stopped
   --fault-drop P        every process discards fraction P of the messages it receives
   --threads N           threads of each solver (default 2)
   --stall-timeout S     seconds a solver may take for one step before it counts as hung
@@ -32,7 +34,7 @@ Exit status: 0 success, 2 bad input (nothing written), 1 runtime failure.
 TXT
 }
 
-scene="" out="" drop=0 threads=2 stall="" url="" build=1 record=0 force=0
+scene="" out="" drop=0 threads=2 stall="" url="" build=1 record=0 force=0 resume=""
 solid_exe="" fluid_exe=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -46,12 +48,28 @@ while [ $# -gt 0 ]; do
     --no-build) build=0; shift ;;
     --record) record=1; shift ;;
     --force) force=1; shift ;;
+    --resume) resume="${2:?--resume needs a value}"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "run.sh: unknown option $1" >&2; usage >&2; exit 2 ;;
     *) [ -z "$scene" ] || { echo "run.sh: more than one scene given" >&2; exit 2; }
        scene="$1"; shift ;;
   esac
 done
+checkpoint=""
+if [ -n "$resume" ]; then
+  # The checkpoint named by DIR/checkpoint/latest: its step and the scene of the run.
+  latest="$resume/checkpoint/latest"
+  [ -f "$latest" ] || { echo "error: --resume $resume: no checkpoint there ($latest not found)" >&2; exit 2; }
+  step=$(sed -n 's/^step \([0-9][0-9]*\)$/\1/p' "$latest")
+  saved_scene=$(sed -n 's/^scene //p' "$latest")
+  [ -n "$step" ] && [ -n "$saved_scene" ] ||
+    { echo "error: --resume $resume: $latest is damaged" >&2; exit 2; }
+  checkpoint="$(cd "$resume" && pwd)/checkpoint/step_$step"
+  [ -d "$checkpoint" ] || { echo "error: --resume $resume: $checkpoint not found" >&2; exit 2; }
+  [ -z "$out" ] || [ "$(cd "$out" 2>/dev/null && pwd)" = "$(cd "$resume" && pwd)" ] ||
+    { echo "error: --resume continues in its own folder; --out must be left out" >&2; exit 2; }
+  out="$resume" scene="${scene:-$saved_scene}"
+fi
 scene="${scene:-$PF_ROOT/launch/scenes/settling_sphere.toml}"
 [ -f "$scene" ] || { echo "error: scene file '$scene' not found" >&2; exit 2; }
 scene="$(cd "$(dirname "$scene")" && pwd)/$(basename "$scene")"
@@ -60,7 +78,8 @@ out="${out:-$PF_ROOT/out/$(basename "$scene" .toml)}"
 
 # Nothing in an existing folder is mixed with, overwritten or removed without --force.
 [ ! -e "$out" ] || [ -d "$out" ] || { echo "error: --out $out is not a folder" >&2; exit 2; }
-if [ -z "${PF_INSIDE_NETNS:-}" ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ] && [ $force -eq 0 ]; then
+if [ -z "${PF_INSIDE_NETNS:-}" ] && [ -z "$resume" ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ] &&
+  [ $force -eq 0 ]; then
   if [ -z "$given_out" ] && { [ -f "$out/summary.json" ] || [ -f "$out/coupler.log" ]; }; then
     echo "run.sh: replacing the previous run in $out (files of your own there stay)" >&2
     force=1
@@ -93,6 +112,7 @@ common=(--scene "$scene")
 # Validate before anything is written: each process checks the scene it will read, and the
 # options it will be given.
 checked=(--threads "$threads" --fault-drop "$drop")
+[ -n "$checkpoint" ] && checked+=(--resume "$checkpoint")
 needs="$("$coupler_exe" "${common[@]}" "${checked[@]}" --check)" || exit 2
 roles=""
 while read -r role exe; do
@@ -112,19 +132,23 @@ if [ -z "$url" ] && [ -z "${PF_INSIDE_NETNS:-}" ]; then
   PF_INSIDE_NETNS=1 exec unshare --user --net --map-root-user -- "$0" "$scene" --out "$out" \
     --fault-drop "$drop" --threads "$threads" ${stall:+--stall-timeout "$stall"} \
     ${solid_exe:+--solid "$solid_exe"} ${fluid_exe:+--fluid "$fluid_exe"} --no-build \
-    $([ "$record" -eq 1 ] && echo --record) $([ "$force" -eq 1 ] && echo --force)
+    $([ "$record" -eq 1 ] && echo --record) $([ "$force" -eq 1 ] && echo --force) \
+    ${resume:+--resume "$resume"}
 fi
 if [ -n "${PF_INSIDE_NETNS:-}" ]; then
   ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo ||
     { echo "error: cannot set up the loopback multicast route in the private namespace" >&2; exit 1; }
 fi
 
-if [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
+if [ -n "$resume" ]; then
+  rm -f "$out"/summary.json "$out"/*.pid "$out"/*.part
+elif [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   # --force (checked above): only what a run writes goes; files a user put there stay.
   rm -f "$out"/fluid_[0-9]*.h5 "$out"/{particles,probes,failures,sample}.h5 \
     "$out"/{fluid,particles}.xdmf "$out"/{coupler,solid,fluid,plot,logger}.log "$out"/*.pid \
     "$out"/*.part "$out"/summary.json "$out"/particles.png "$out"/messages.lcmlog \
     "$out"/fracture.json "$out"/fracture_analysis.{json,csv}
+  rm -rf "$out"/checkpoint
   rm -f "$out"/plots/{probe_pressure,failures_vs_time,thresholds,fracture_tree}.png \
     "$out"/plots/fracture_[0-9]*.png
   rmdir "$out/plots" 2>/dev/null
@@ -133,12 +157,18 @@ mkdir -p "$out" || exit 1
 
 run_id=$(( $(od -An -N6 -tu8 /dev/urandom | tr -d ' ') + 1 ))
 common+=(--out "$out" --run-id "$run_id" --fault-drop "$drop")
+[ -n "$checkpoint" ] && common+=(--resume "$checkpoint")
 [ -n "$url" ] && common+=(--lcm-url "$url")
 
 declare -A pids
 start() {  # role exe [args]
   local role="$1" exe="$2"; shift 2
-  "$exe" "${common[@]}" "$@" >"$out/$role.log" 2>&1 &
+  if [ -n "$checkpoint" ]; then  # a resumed run adds to the logs of the run it continues
+    echo "run.sh: resuming from $checkpoint" >>"$out/$role.log"
+    "$exe" "${common[@]}" "$@" >>"$out/$role.log" 2>&1 &
+  else
+    "$exe" "${common[@]}" "$@" >"$out/$role.log" 2>&1 &
+  fi
   pids[$role]=$!
   echo "${pids[$role]}" >"$out/$role.pid"
 }
@@ -194,8 +224,10 @@ for role in $roles; do
     fluid) start fluid "$fluid_exe" --threads "$threads" ;;
   esac
 done
+log_from=1  # a resumed run shows only its own part of coupler.log
+[ -n "$checkpoint" ] && log_from=$(($(stat -c %s "$out/coupler.log" 2>/dev/null || echo 0) + 1))
 start coupler "$coupler_exe"
-tail -n +1 -f "$out/coupler.log" --pid "${pids[coupler]}" 2>/dev/null &
+tail -c +"$log_from" -f "$out/coupler.log" --pid "${pids[coupler]}" 2>/dev/null &
 tail_pid=$!
 
 status=0

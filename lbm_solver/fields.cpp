@@ -84,6 +84,30 @@ void FieldWriter::write(std::int64_t step, double time, const FluidFields& f) {
   io::write_fluid_xdmf(dir_ + "/fluid.xdmf", snaps, cells_, origin_, spacing_);
 }
 
+void FieldWriter::save(io::StateWriter& out) const {
+  out.tag("fluid snapshots");
+  std::vector<double> times;
+  std::vector<std::string> files;
+  for (const auto& [t, file] : written_) {
+    times.push_back(t);
+    files.push_back(file);
+  }
+  out.put(times);
+  out.put(files);
+}
+
+void FieldWriter::load(io::StateReader& in) {
+  in.tag("fluid snapshots");
+  std::vector<double> times;
+  std::vector<std::string> files;
+  in.get(times);
+  in.get(files);
+  if (times.size() != files.size())
+    throw io::CheckpointError("checkpoint lists fluid snapshots and times of different lengths");
+  written_.clear();
+  for (std::size_t i = 0; i < times.size(); ++i) written_.emplace_back(times[i], files[i]);
+}
+
 template <class T>
 std::string locate_blowup(const Grid<T>& g, double dx) {
   const double none[3] = {0.0, 0.0, 0.0};

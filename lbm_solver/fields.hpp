@@ -7,6 +7,7 @@
 
 #include "coverage.hpp"
 #include "grid.hpp"
+#include "run/state_file.hpp"
 #include "run/units.hpp"
 
 namespace porefrac::lbm {
@@ -44,6 +45,8 @@ class FieldWriter {
  public:
   FieldWriter(std::string dir, const FieldWindow& window, double dx);
   void write(std::int64_t step, double time, const FluidFields& f);
+  void save(io::StateWriter& out) const;  // the snapshots listed in fluid.xdmf so far
+  void load(io::StateReader& in);
 
  private:
   std::string dir_;

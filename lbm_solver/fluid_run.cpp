@@ -124,6 +124,43 @@ bool due(std::int64_t n, std::int64_t every) {
   return every > 0 && n % every == 0;
 }
 
+// What the step loop carries from one step to the next, besides the lattice.
+struct LoopState {
+  std::vector<LinkLoad> previous, published;  // raw loads of the last step; what was sent
+  std::vector<std::int32_t> opened_bonds;     // bonds whose channels were opened
+  std::uint64_t opened = 0;                   // flow channels opened by broken bonds
+  bool warned_fast = false;                   // a particle has passed the Mach bound
+};
+
+void save_state(const process::ProcessOptions& options, std::int64_t n, const FluidModel& model,
+                const FieldWriter& writer, const ProbeWriter& probes, const LoopState& s) {
+  io::StateWriter w(io::state_path(io::checkpoint_folder(options.out, n), "fluid"), "fluid", n,
+                    io::file_id(options.scene));
+  model.save(w);
+  writer.save(w);
+  probes.save(w);
+  w.tag("fluid run");
+  w.put(s.previous), w.put(s.published), w.put(s.opened_bonds), w.put(s.opened);
+  w.put(s.warned_fast);
+  w.commit();
+}
+
+// Continues from a checkpoint (the channels of the bonds set already): returns its step.
+std::int64_t load_state(const process::ProcessOptions& options, FluidModel& model,
+                        FieldWriter& writer, ProbeWriter& probes, LoopState& s) {
+  io::StateReader r(options.resume, "fluid", io::file_id(options.scene));
+  model.load(r);
+  writer.load(r);
+  probes.load(r);
+  r.tag("fluid run");
+  r.get(s.previous), r.get(s.published), r.get(s.opened_bonds), r.get(s.opened);
+  r.get(s.warned_fast);
+  r.finish();
+  if (!s.opened_bonds.empty()) model.open_channels(s.opened_bonds);
+  std::cout << "fluid: resumed from " << options.resume << " at step " << r.step() << std::endl;
+  return r.step();
+}
+
 }  // namespace
 
 int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
@@ -177,12 +214,16 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   try {  // an output that cannot be written is reported to the coupler
     FieldWriter writer(options.out, output_window(fluid), fluid.dx);
     ProbeWriter probes(options.out, fluid.probes, units);
-    std::vector<LinkLoad> raw, previous, published;
+    std::vector<LinkLoad> raw;
+    LoopState s;
+    auto& [previous, published, opened_bonds, opened, warned_fast] = s;
     const std::size_t n_particles = particles.ids().size();
-    std::size_t opened = 0;    // flow channels opened by broken bonds
-    bool warned_fast = false;  // a particle has passed the Mach bound
-    for (std::int64_t n = 0;; ++n) {
+    const std::int64_t first =
+        options.resume.empty() ? 0 : load_state(options, *model, writer, probes, s);
+    for (std::int64_t n = first;; ++n) {
       const porefrac::step_t cmd = session.next_step(n);
+      if (cmd.command == porefrac::step_t::CHECKPOINT)
+        save_state(options, n, *model, writer, probes, s);
       if (fluid.pressure_ramp > 0.0)
         model->set_pressure_ramp(std::min(1.0, cmd.time / fluid.pressure_ramp));
       model->apply_boundaries();
@@ -202,8 +243,10 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
           throw process::RunAborted(e.what());
         }
         check_particle_speed(particles, kin, n, units, fluid, session, warned_fast);
-        if (channels && fluid.open_broken_channels && kin.n_broken > 0)
+        if (channels && fluid.open_broken_channels && kin.n_broken > 0) {
           opened += model->open_channels(kin.broken);
+          opened_bonds.insert(opened_bonds.end(), kin.broken.begin(), kin.broken.end());
+        }
         model->set_particles(particles.motion());
       }
       if (n == 0 || due(n, fluid.output_every))

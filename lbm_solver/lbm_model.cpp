@@ -76,6 +76,20 @@ class Model final : public FluidModel {
   std::string locate_blowup() const override { return lbm::locate_blowup(grid_, s_.units.dx); }
   std::size_t boundary_links() const override { return boundaries_.links(); }
   std::size_t partially_saturated_cells() const override { return cov_.slot_cells.size(); }
+  void save(io::StateWriter& out) const override {
+    out.tag("lattice");
+    out.put(static_cast<std::uint64_t>(sizeof(T)));
+    out.put(grid_.f);
+  }
+  void load(io::StateReader& in) override {
+    in.tag("lattice");
+    in.expect(sizeof(T), "bytes per population");
+    const std::size_t size = grid_.f.size();
+    in.get(grid_.f);
+    if (grid_.f.size() != size)
+      throw io::CheckpointError("checkpoint lattice has " + std::to_string(grid_.f.size()) +
+                                " populations, the scene " + std::to_string(size));
+  }
 
  private:
   // Static solids plus the channels still closed, then the particles of the last imprint.

@@ -9,6 +9,7 @@
 #include "collide_stream.hpp"
 #include "fields.hpp"
 #include "flow_channels.hpp"
+#include "run/state_file.hpp"
 #include "scene/fluid_scene.hpp"
 
 namespace porefrac::lbm {
@@ -36,6 +37,9 @@ class FluidModel {
   virtual std::string locate_blowup() const = 0;
   virtual std::size_t boundary_links() const = 0;
   virtual std::size_t partially_saturated_cells() const = 0;
+  // Checkpoint: the populations. Channels, particles and the ramp are set again by the run.
+  virtual void save(io::StateWriter& out) const = 0;
+  virtual void load(io::StateReader& in) = 0;
 };
 
 struct ModelSetup {  // lattice units

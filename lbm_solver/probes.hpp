@@ -16,6 +16,12 @@ class ProbeWriter {
   ProbeWriter(const std::string& dir, const std::vector<ProbeSpec>& probes,
               const scene::LatticeUnits& units);
   void write(double time, const FluidModel& model);
+  void save(io::StateWriter& out) const {
+    if (h5_) h5_->save(out);
+  }
+  void load(io::StateReader& in) {
+    if (h5_) h5_->restore(in);
+  }
 
  private:
   std::vector<ProbeSpec> probes_;

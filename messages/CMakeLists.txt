@@ -20,6 +20,7 @@ add_library(porefrac_run
   run/run_scene.cpp
   run/process_options.cpp
   run/h5_series.cpp
+  run/state_file.cpp
   run/xdmf.cpp)
 target_include_directories(porefrac_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(porefrac_run PUBLIC tomlplusplus::tomlplusplus HDF5::HDF5)

@@ -7,7 +7,8 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(unit_tests
   unit/run_scene_test.cpp
   unit/process_options_test.cpp
-  unit/message_test.cpp)
+  unit/message_test.cpp
+  unit/state_file_test.cpp)
 target_link_libraries(unit_tests PRIVATE porefrac_run porefrac_transport GTest::gtest_main)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
@@ -75,3 +76,9 @@ add_test(NAME disk_full
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/disk_full.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test_runs/disk_full)
 set_tests_properties(disk_full PROPERTIES LABELS integration TIMEOUT 120)
+# A run killed with SIGKILL resumes from its checkpoint to byte-identical output; checkpoints of
+# another scene or build are refused.
+add_test(NAME resume_after_kill
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/resume.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test_runs/resume_after_kill)
+set_tests_properties(resume_after_kill PROPERTIES LABELS integration TIMEOUT 240)

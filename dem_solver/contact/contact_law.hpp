@@ -41,6 +41,10 @@ inline Vec3 point_velocity(const Bodies& b, std::size_t i, const Vec3& p) {
 // the stored displacement of `key` or zero for a new point.
 Vec3 find_spring(const std::vector<Spring>& old, std::uint32_t key);
 
+// Checkpoint of per-pair or per-body springs, field by field (no padding bytes in the file).
+void save_springs(io::StateWriter& out, const std::vector<std::vector<Spring>>& springs);
+void load_springs(io::StateReader& in, std::vector<std::vector<Spring>>& springs);
+
 // The same for springs kept in emission order (ascending emission_rank) and points that come in
 // that order: one merge pass over both.
 class SpringMatcher {

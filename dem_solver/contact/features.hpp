@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "body.hpp"
+#include "run/state_file.hpp"
 
 namespace porefrac::dem {
 
@@ -61,6 +62,15 @@ struct WorldShapes {
   // feature_boxes = false leaves face_box and edge_box as they were (only poly_candidates
   // reads them).
   void update(const Bodies& b, bool feature_boxes = true);
+  // Checkpoint: every member, so that what a substep leaves as it was stays so.
+  void save(io::StateWriter& out) const {
+    out.put(vbegin), out.put(fbegin), out.put(ebegin), out.put(vertices), out.put(normals);
+    out.put(box), out.put(face_box), out.put(edge_box);
+  }
+  void load(io::StateReader& in) {
+    in.get(vbegin), in.get(fbegin), in.get(ebegin), in.get(vertices), in.get(normals);
+    in.get(box), in.get(face_box), in.get(edge_box);
+  }
 };
 
 struct Wall {

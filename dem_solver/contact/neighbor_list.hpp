@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "body.hpp"
+#include "run/state_file.hpp"
 
 namespace porefrac::dem {
 
@@ -19,6 +20,16 @@ class NeighborList {
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
   long builds() const { return builds_; }
   double skin() const { return skin_; }
+  void save(io::StateWriter& out) const {
+    out.put(x0_);
+    out.put(pairs_);
+    out.put(builds_);
+  }
+  void load(io::StateReader& in) {
+    in.get(x0_);
+    in.get(pairs_);
+    in.get(builds_);
+  }
 
  private:
   double skin_;

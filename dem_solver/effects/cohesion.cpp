@@ -141,4 +141,17 @@ void CohesionEffect::add_stiffness(const Bodies&, std::vector<double>& k) const 
   }
 }
 
+// The bonds themselves (which hold) are the model's, saved with it.
+void CohesionEffect::save(io::StateWriter& out) const {
+  out.tag("cohesion");
+  out.put(force_), out.put(state_), out.put(breaks_);
+  out.put(peak_ratio_), out.put(peak_bond_), out.put(peak_time_);
+}
+
+void CohesionEffect::load(io::StateReader& in) {
+  in.tag("cohesion");
+  in.get(force_), in.get(state_), in.get(breaks_);
+  in.get(peak_ratio_), in.get(peak_bond_), in.get(peak_time_);
+}
+
 }  // namespace porefrac::dem

@@ -22,6 +22,8 @@ class CohesionEffect final : public Effect {
   // The highest load ratio (|eps_n| + |eps_t|) / eps_th an intact bond reached, where and when:
   // how far a run that broke nothing was from breaking.
   std::string report() const override;
+  void save(io::StateWriter& out) const override;
+  void load(io::StateReader& in) override;
 
  private:
   Bonds& bonds_;

@@ -10,6 +10,7 @@
 
 #include "body.hpp"
 #include "run/run_scene.hpp"
+#include "run/state_file.hpp"
 #include "run/toml_reader.hpp"
 
 namespace porefrac::dem {
@@ -49,6 +50,10 @@ class Effect {
   virtual std::string deep_overlap(const Bodies&) { return {}; }
   // A line for the end-of-run log (empty: nothing to say).
   virtual std::string report() const { return {}; }
+  // Checkpoint: everything the effect keeps between substeps. An effect that keeps nothing
+  // (its forces follow from the bodies, the time and the scene) leaves these empty.
+  virtual void save(io::StateWriter&) const {}
+  virtual void load(io::StateReader&) {}
 };
 
 struct Model;

@@ -251,4 +251,26 @@ EffectBuilder read_particle_contact(const scene::TableReader& solid, const scene
   };
 }
 
+void ParticleContactEffect::save(io::StateWriter& out) const {
+  out.tag("particle_contact");
+  list_.save(out);
+  world_.save(out);
+  save_springs(out, springs_);
+  out.put(candidates_), out.put(active_), out.put(x_ref_), out.put(q_ref_);
+  out.put(margin_), out.put(reach_), out.put(candidate_builds_), out.put(parallel_);
+  out.put(force_), out.put(torque_i_), out.put(torque_j_), out.put(touching_), out.put(depth_);
+  out.put(deepest_);
+}
+
+void ParticleContactEffect::load(io::StateReader& in) {
+  in.tag("particle_contact");
+  list_.load(in);
+  world_.load(in);
+  load_springs(in, springs_);
+  in.get(candidates_), in.get(active_), in.get(x_ref_), in.get(q_ref_);
+  in.get(margin_), in.get(reach_), in.get(candidate_builds_), in.get(parallel_);
+  in.get(force_), in.get(torque_i_), in.get(torque_j_), in.get(touching_), in.get(depth_);
+  in.get(deepest_);
+}
+
 }  // namespace porefrac::dem

@@ -111,4 +111,18 @@ EffectBuilder read_wall_contact(const scene::TableReader& t, const scene::RunSce
   return [law, walls](Model&) { return std::make_unique<WallContactEffect>(walls, *law); };
 }
 
+void WallContactEffect::save(io::StateWriter& out) const {
+  out.tag("wall_contact");
+  world_.save(out);
+  save_springs(out, springs_);
+  out.put(depth_);
+}
+
+void WallContactEffect::load(io::StateReader& in) {
+  in.tag("wall_contact");
+  world_.load(in);
+  load_springs(in, springs_);
+  in.get(depth_);
+}
+
 }  // namespace porefrac::dem

@@ -19,6 +19,8 @@ class WallContactEffect final : public Effect {
   // Contact points of the last substep (for tests and diagnostics).
   std::size_t active_points() const override;
   std::string deep_overlap(const Bodies& b) override;
+  void save(io::StateWriter& out) const override;
+  void load(io::StateReader& in) override;
 
  private:
   std::vector<Wall> walls_;

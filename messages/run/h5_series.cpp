@@ -53,7 +53,10 @@ void H5Series::add(const std::string& name, const std::vector<hsize_t>& row_shap
   H5Pclose(dcpl);
   H5Sclose(space);
   if (id < 0) throw write_error(path_ + " (dataset " + name + ")");
-  sets_[name] = Set{id, type, row_shape, 0};
+  hsize_t values = 1;
+  for (hsize_t d : row_shape) values *= d;
+  sets_[name] = Set{id, type, row_shape, 0, values, static_cast<int>(added_.size())};
+  added_.push_back(name);
 }
 
 void H5Series::append(const std::string& name, const void* row) {
@@ -74,6 +77,7 @@ void H5Series::append(const std::string& name, const void* row) {
   H5Sclose(file_space);
   if (rc < 0) throw write_error(path_ + " (dataset " + name + ")");
   ++s.rows;
+  calls_.push_back(s.order);
 }
 
 void H5Series::write_array(const std::string& name, const std::vector<hsize_t>& dims,
@@ -110,6 +114,55 @@ void H5Series::write_strings(const std::string& name, const std::vector<std::str
 void H5Series::flush() {
   errno = 0;
   if (H5Fflush(file_, H5F_SCOPE_LOCAL) < 0) throw write_error(path_);
+  calls_.push_back(kFlush);
+}
+
+// Every value is 8 bytes (double or int64).
+void H5Series::save(StateWriter& out) const {
+  out.tag("h5 series");
+  out.put(static_cast<std::uint64_t>(added_.size()));
+  for (const std::string& name : added_) {
+    const Set& s = sets_.at(name);
+    std::vector<std::int64_t> values(s.rows * s.row_values);
+    if (!values.empty() && H5Dread(s.id, s.type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+      throw std::runtime_error("cannot read back " + path_ + " (dataset " + name +
+                               ") for the checkpoint");
+    out.put(name);
+    out.put(values);
+  }
+  out.put(calls_);
+}
+
+void H5Series::restore(StateReader& in) {
+  in.tag("h5 series");
+  in.expect(added_.size(), "datasets in " + path_);
+  std::vector<std::vector<std::int64_t>> values(added_.size());
+  for (std::size_t k = 0; k < added_.size(); ++k) {
+    std::string name;
+    in.get(name);
+    if (name != added_[k] || sets_.at(name).rows != 0)
+      throw CheckpointError("checkpoint does not match " + path_ + " (dataset " + name + ")");
+    in.get(values[k]);
+  }
+  std::vector<std::int32_t> calls;
+  in.get(calls);
+  // The saved calls begin with those the writer's constructor has just made again.
+  if (calls.size() < calls_.size() || !std::equal(calls_.begin(), calls_.end(), calls.begin()))
+    throw CheckpointError("checkpoint of " + path_ + " was written by another writer");
+  std::vector<std::size_t> next(added_.size(), 0);
+  for (std::size_t i = calls_.size(); i < calls.size(); ++i) {
+    const std::int32_t c = calls[i];
+    if (c == kFlush) {
+      flush();
+      continue;
+    }
+    const std::size_t k = static_cast<std::size_t>(c);
+    if (c < 0 || k >= added_.size() ||
+        (next[k] + 1) * sets_.at(added_[k]).row_values > values[k].size())
+      throw CheckpointError("checkpoint of " + path_ + " is damaged (its calls and rows differ)");
+    append(added_[k], values[k].data() + next[k] * sets_.at(added_[k]).row_values);
+    ++next[k];
+  }
 }
 
 void write_fields(const std::string& path, const std::vector<FieldArray>& fields) {

@@ -16,7 +16,7 @@ namespace {
   std::cerr << program << ": " << what << "\n"
             << "usage: " << program
             << " --scene FILE [--out DIR] [--run-id N] [--lcm-url URL] [--fault-drop P]"
-               " [--threads N] [--stall-timeout S] [--check]\n";
+               " [--threads N] [--stall-timeout S] [--resume CHECKPOINT] [--check]\n";
   std::exit(2);
 }
 
@@ -59,6 +59,8 @@ ProcessOptions parse_process_options(int argc, char** argv, const std::string& p
       o.out = value;
     } else if (flag == "--run-id") {
       o.run_id = to_integer(program, flag, value, 0.0, 9007199254740992.0);  // 2^53
+    } else if (flag == "--resume") {
+      o.resume = value;
     } else if (flag == "--lcm-url") {
       o.lcm_url = value;
     } else if (flag == "--fault-drop") {

@@ -24,6 +24,7 @@ struct ProcessOptions {
   int threads = 1;
   double stall_timeout = -1.0;  // s; < 0: use the scene's run.stall_timeout
   bool check_only = false;      // validate the scene and exit (0 or 2), write nothing
+  std::string resume;           // checkpoint folder to continue from (empty: start at step 0)
 };
 
 // Parses argv; on a bad option prints one line and exits with status 2.

@@ -1,7 +1,33 @@
 #include "run/run_scene.hpp"
 
+#include <cmath>
+#include <string>
+
 namespace porefrac::scene {
 namespace {
+
+// checkpoint_interval: a number of simulated seconds, or a string "N min" of wall minutes.
+void read_checkpoint_interval(const TableReader& t, RunSpec& r) {
+  const char* key = "checkpoint_interval";
+  if (t.is_string(key)) {
+    const std::string v = t.string(key);
+    std::size_t used = 0;
+    double minutes = -1.0;
+    try {
+      minutes = std::stod(v, &used);
+    } catch (const std::exception&) {
+    }
+    const std::size_t at = v.find_first_not_of(' ', used);
+    const std::string unit = used > 0 && at != std::string::npos ? v.substr(at) : "";
+    if (!(minutes > 0.0 && minutes <= 1e6) || unit != "min")
+      t.fail(key, "must be simulated seconds (a number) or wall minutes (\"30 min\")");
+    r.checkpoint_wall = 60.0 * minutes;
+    return;
+  }
+  r.checkpoint_simulated = t.number(key, 0.0);
+  if (!(r.checkpoint_simulated >= 0.0) || !std::isfinite(r.checkpoint_simulated))
+    t.fail(key, "must be >= 0 simulated seconds (0: no checkpoints) or wall minutes (\"30 min\")");
+}
 
 RunSpec read_run(const TableReader& t) {
   RunSpec r;
@@ -17,6 +43,7 @@ RunSpec read_run(const TableReader& t) {
   r.heartbeat_timeout = t.number("heartbeat_timeout", r.heartbeat_timeout);
   if (r.heartbeat_timeout < 1.0 || r.heartbeat_timeout > 3600.0)
     t.fail("heartbeat_timeout", "must be in [1, 3600] s");
+  read_checkpoint_interval(t, r);
   r.solid_solver = t.string("solid_solver", r.solid_solver);
   r.fluid_solver = t.string("fluid_solver", r.fluid_solver);
   if (r.solid_solver.empty()) t.fail("solid_solver", "must name an executable");

@@ -21,6 +21,10 @@ struct RunSpec {
   std::uint64_t seed = 1;
   double stall_timeout = 0.0;      // s one step may take before a solver counts as hung; 0: none
   double heartbeat_timeout = 5.0;  // s of heartbeat silence before a process counts as stopped
+  // Checkpoints (checkpoint_interval): every so many simulated seconds, or every so many wall
+  // seconds ("N min" in the scene); 0: none.
+  double checkpoint_simulated = 0.0;
+  double checkpoint_wall = 0.0;
   std::string solid_solver = "porefrac_dem";  // executable of the solid role
   std::string fluid_solver = "porefrac_lbm";  // executable of the fluid role
 };

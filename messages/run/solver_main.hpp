@@ -1,12 +1,14 @@
 #pragma once
 // The life of a solver process, shared by every solver executable: parse the command line,
 // load and check the scene (exit 2 with one line on bad input, before anything is written),
-// stop there with --check, otherwise run, mapping an aborted run or a runtime failure to 1.
+// check the checkpoint of --resume the same way, stop there with --check, otherwise run, mapping an
+// aborted run or a runtime failure to 1.
 #include <iostream>
 #include <optional>
 #include <string>
 
 #include "run/process_options.hpp"
+#include "run/state_file.hpp"
 #include "run/toml_reader.hpp"
 
 namespace porefrac::process {
@@ -20,7 +22,12 @@ int solver_main(int argc, char** argv, const std::string& program, const std::st
   std::optional<decltype(load(options.scene))> state;
   try {
     state.emplace(load(options.scene));
+    // A checkpoint of another build, scene or role is refused before anything is written.
+    if (!options.resume.empty()) io::StateReader(options.resume, role, io::file_id(options.scene));
   } catch (const scene::SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const io::CheckpointError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }

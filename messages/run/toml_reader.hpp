@@ -32,6 +32,7 @@ class TableReader {
   // Marks a key as read by another process (a table it owns), so reject_unknown passes it.
   void skip(const std::string& key) const { used_.insert(key); }
   bool is_table(const std::string& key) const { return has(key) && table_.get(key)->is_table(); }
+  bool is_string(const std::string& key) const { return has(key) && table_.get(key)->is_string(); }
   double number(const std::string& key) const;
   double positive(const std::string& key) const;  // a number > 0
   // A duration in seconds (already read) as a whole number of steps of dt, at least one.

@@ -278,7 +278,7 @@ std::string validate(const porefrac::heartbeat_t& m) {
 
 std::string validate(const porefrac::step_t& m) {
   if (!std::isfinite(m.time)) return "non-finite time";
-  if (m.command < porefrac::step_t::RUN || m.command > porefrac::step_t::ABORT)
+  if (m.command < porefrac::step_t::RUN || m.command > porefrac::step_t::CHECKPOINT)
     return "unknown command";
   return "";
 }

@@ -87,3 +87,21 @@ TEST(RunScene, LivenessLimitsDefaultToHeartbeatsOnlyAndAreRangeChecked) {
                 .find("'run.heartbeat_timeout': must be in [1, 3600]"),
             std::string::npos);
 }
+
+TEST(RunScene, CheckpointIntervalIsSimulatedSecondsOrWallMinutes) {
+  const auto set = [](const std::string& kv) { return edit("dt = 2.5e-4", "dt = 2.5e-4\n" + kv); };
+  const auto none = load_run_scene(write_scene(kGoodScene)).run;
+  EXPECT_EQ(none.checkpoint_simulated, 0.0);
+  EXPECT_EQ(none.checkpoint_wall, 0.0);
+  EXPECT_EQ(
+      load_run_scene(write_scene(set("checkpoint_interval = 0.005"))).run.checkpoint_simulated,
+      0.005);
+  const auto wall = load_run_scene(write_scene(set("checkpoint_interval = \"30 min\""))).run;
+  EXPECT_EQ(wall.checkpoint_wall, 1800.0);
+  EXPECT_EQ(wall.checkpoint_simulated, 0.0);
+  for (const char* bad : {"checkpoint_interval = -1.0", "checkpoint_interval = \"30\"",
+                          "checkpoint_interval = \"30 s\"", "checkpoint_interval = \"min\"",
+                          "checkpoint_interval = \"0 min\"", "checkpoint_interval = \"  \""})
+    EXPECT_NE(error_of(set(bad)).find("'run.checkpoint_interval': must be"), std::string::npos)
+        << bad;
+}

@@ -1,0 +1,67 @@
+#include "checkpoint.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "run/state_file.hpp"
+#include "run/write_error.hpp"
+
+namespace porefrac::coupler {
+namespace fs = std::filesystem;
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+CheckpointPlan::CheckpointPlan(const scene::RunSpec& run, std::int64_t first)
+    : wall_s_(run.checkpoint_wall), first_(first), last_wall_(now_s()) {
+  if (run.checkpoint_simulated > 0.0)
+    every_steps_ = std::max<std::int64_t>(
+        1, static_cast<std::int64_t>(std::llround(run.checkpoint_simulated / run.dt)));
+}
+
+bool CheckpointPlan::due(std::int64_t n) {
+  if (n <= first_) return false;
+  if (every_steps_ > 0 && n % every_steps_ == 0) return true;
+  if (wall_s_ > 0.0 && now_s() - last_wall_ >= wall_s_) {
+    last_wall_ = now_s();
+    return true;
+  }
+  return false;
+}
+
+bool commit_checkpoint(const std::string& out, std::int64_t n,
+                       const std::vector<std::string>& roles, const std::string& scene_file,
+                       std::string& missing) {
+  const std::string folder = io::checkpoint_folder(out, n);
+  std::error_code ec;
+  for (const auto& role : roles)
+    if (!fs::exists(io::state_path(folder, role), ec)) {
+      missing = role;
+      fs::remove_all(folder, ec);
+      return false;
+    }
+  const std::string latest = out + "/checkpoint/latest", part = latest + ".part";
+  errno = 0;
+  std::ofstream f(part);
+  f << "step " << n << "\nscene " << fs::absolute(scene_file).string() << "\n";
+  f.close();
+  if (!f || std::rename(part.c_str(), latest.c_str()) != 0) {
+    const auto e = io::write_error(latest);
+    std::remove(part.c_str());
+    throw e;
+  }
+  // Older checkpoints, and any left half-made by a kill, are no longer needed.
+  for (const auto& entry : fs::directory_iterator(out + "/checkpoint", ec))
+    if (entry.is_directory() && entry.path().filename().string().rfind("step_", 0) == 0 &&
+        entry.path() != fs::path(folder))
+      fs::remove_all(entry.path(), ec);
+  return true;
+}
+
+}  // namespace porefrac::coupler
