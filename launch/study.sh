@@ -23,7 +23,8 @@ usage: launch/study.sh [--quick] [--cores N] [--profile SSHLOGINFILE] [--out DIR
   --scene SCENE     base scene (default launch/scenes/hydrofrac.toml, or the quick one)
   --dry-run         list the runs, run nothing, write nothing
 Grid: launch/study_scenes.py. Re-running the same command resumes: finished runs (summary.json
-and fracture_analysis.json in DIR/runs/NAME) are never redone. PF_FRACTURE_ANALYSIS names
+and fracture_analysis.json in DIR/runs/NAME) are never redone, and a run stopped part-way
+continues from its last checkpoint (run.checkpoint_interval of the base scene). PF_FRACTURE_ANALYSIS names
 another analysis script (default launch/fracture_analysis.py).
 Exit status: 0 all runs finished, 1 some run failed (listed), 2 bad arguments.
 TXT
@@ -41,10 +42,21 @@ job() {
   mkdir -p "$dir/logs"
   # A run whose simulation ended well but whose analysis did not is only re-analysed.
   if ! grep -q '"status": *"ok"' "$run/summary.json" 2>/dev/null; then
-    # A failed earlier try is replaced: the folder is the study's own.
     rm -f "$run"/study_params.json "$run"/fracture_analysis.*
-    "$PF_ROOT/launch/run.sh" "$dir/scenes/$name.toml" --out "$run" --threads 1 --no-build --force \
-      >"$log" 2>&1 || rc=$?
+    # A run stopped part-way (killed, a reboot, a full disk) continues from its checkpoint,
+    # when its scene takes them; one refused (exit 2: another scene or build) starts afresh.
+    local resumed=2
+    : >"$log"
+    if [ -f "$run/checkpoint/latest" ]; then
+      "$PF_ROOT/launch/run.sh" --resume "$run" --threads 1 --no-build >>"$log" 2>&1
+      resumed=$?
+      [ $resumed -eq 2 ] || rc=$resumed
+    fi
+    # Otherwise a failed earlier try is replaced: the folder is the study's own.
+    if [ $resumed -eq 2 ]; then
+      "$PF_ROOT/launch/run.sh" "$dir/scenes/$name.toml" --out "$run" --threads 1 --no-build \
+        --force >>"$log" 2>&1 || rc=$?
+    fi
   fi
   mkdir -p "$run" && cp "$dir/scenes/$name.json" "$run/study_params.json" || rc=1
   # run.sh runs launch/fracture_analysis.py itself; another analysis script replaces its output.
