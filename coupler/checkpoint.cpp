@@ -51,11 +51,20 @@ bool commit_checkpoint(const std::string& out, std::int64_t n,
   std::ofstream f(part);
   f << "step " << n << "\nscene " << fs::absolute(scene_file).string() << "\n";
   f.close();
-  if (!f || std::rename(part.c_str(), latest.c_str()) != 0) {
+  if (!f) {
     const auto e = io::write_error(latest);
     std::remove(part.c_str());
     throw e;
   }
+  // The step's files, then `latest`, then its rename reach the disk before anything older goes.
+  io::sync_path(folder);
+  io::sync_path(part);
+  if (std::rename(part.c_str(), latest.c_str()) != 0) {
+    const auto e = io::write_error(latest);
+    std::remove(part.c_str());
+    throw e;
+  }
+  io::sync_path(out + "/checkpoint");
   // Older checkpoints, and any left half-made by a kill, are no longer needed.
   for (const auto& entry : fs::directory_iterator(out + "/checkpoint", ec))
     if (entry.is_directory() && entry.path().filename().string().rfind("step_", 0) == 0 &&

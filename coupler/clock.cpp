@@ -162,7 +162,7 @@ void LockStepClock::report_progress(std::int64_t n, bool force) {
 
 void LockStepClock::checkpoint(std::int64_t n, CheckpointPlan& plan) {
   io::StateWriter w(io::state_path(io::checkpoint_folder(options_.out, n), "coupler"), "coupler", n,
-                    io::file_id(options_.scene));
+                    options_.scene_id);
   failures_.save(w);
   w.commit();
   std::string missing;
@@ -177,7 +177,7 @@ void LockStepClock::checkpoint(std::int64_t n, CheckpointPlan& plan) {
 }
 
 std::int64_t LockStepClock::load_state() {
-  io::StateReader r(options_.resume, "coupler", io::file_id(options_.scene));
+  io::StateReader r(options_.resume, "coupler", options_.scene_id);
   failures_.load(r);
   r.finish();
   std::cout << "coupler: resuming at step " << r.step() << " from " << options_.resume << std::endl;

@@ -9,13 +9,14 @@
 
 int main(int argc, char** argv) {
   using namespace porefrac;
-  const auto options = process::parse_process_options(argc, argv, "porefrac_coupler");
+  auto options = process::parse_process_options(argc, argv, "porefrac_coupler");
   scene::RunScene scene;
   try {
     scene = scene::load_run_scene(options.scene);
-    // A checkpoint of another build or scene is refused before anything is written.
-    if (!options.resume.empty())
-      io::StateReader(options.resume, "coupler", io::file_id(options.scene));
+    // Checkpoints name the scene as it was read now; one of another build or scene is
+    // refused before anything is written.
+    options.scene_id = io::file_id(options.scene);
+    if (!options.resume.empty()) io::StateReader(options.resume, "coupler", options.scene_id);
   } catch (const scene::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

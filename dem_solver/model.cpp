@@ -184,7 +184,7 @@ void Model::load(io::StateReader& in) {
   in.get(critical), in.get(most_contacts);
   for (const auto& e : effects) {
     in.tag(e->name());
-    e->load(in);
+    e->load(in, bodies);
   }
 }
 

@@ -65,11 +65,10 @@ std::string find_blowup(const Bodies& b, const scene::Vec3& box, double h, std::
 }
 
 // The solver's part of a checkpoint at the start of step n; returns once it is on disk whole.
-void save_state(const std::string& out, std::int64_t n, const std::string& scene_file,
-                const Model& model, const ParticleWriter& writer,
-                const std::vector<std::int32_t>& broken, long total_breaks) {
-  io::StateWriter w(io::state_path(io::checkpoint_folder(out, n), "solid"), "solid", n,
-                    io::file_id(scene_file));
+void save_state(const std::string& out, std::int64_t n, std::uint64_t scene_id, const Model& model,
+                const ParticleWriter& writer, const std::vector<std::int32_t>& broken,
+                long total_breaks) {
+  io::StateWriter w(io::state_path(io::checkpoint_folder(out, n), "solid"), "solid", n, scene_id);
   model.save(w);
   w.tag("particle output");
   writer.save(w);
@@ -83,7 +82,7 @@ void save_state(const std::string& out, std::int64_t n, const std::string& scene
 std::int64_t load_state(const process::ProcessOptions& options, Model& model,
                         ParticleWriter& writer, std::vector<std::int32_t>& broken,
                         long& total_breaks) {
-  io::StateReader r(options.resume, "solid", io::file_id(options.scene));
+  io::StateReader r(options.resume, "solid", options.scene_id);
   model.load(r);
   r.tag("particle output");
   writer.load(r);
@@ -146,7 +145,7 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
     for (std::int64_t n = first;; ++n) {
       const porefrac::step_t cmd = session.next_step(n);
       if (cmd.command == porefrac::step_t::CHECKPOINT)
-        save_state(options.out, n, options.scene, model, writer, broken, total_breaks);
+        save_state(options.out, n, options.scene_id, model, writer, broken, total_breaks);
       if (cmd.command == porefrac::step_t::FINISH) {
         if (n % scene.run.output_every != 0) writer.write(cmd.time, bodies, model.hydro.force);
         writer.write_xdmf();

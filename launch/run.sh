@@ -69,6 +69,8 @@ if [ -n "$resume" ]; then
   [ -z "$out" ] || [ "$(cd "$out" 2>/dev/null && pwd)" = "$(cd "$resume" && pwd)" ] ||
     { echo "error: --resume continues in its own folder; --out must be left out" >&2; exit 2; }
   out="$resume" scene="${scene:-$saved_scene}"
+  [ "$record" -eq 0 ] ||
+    { echo "error: --record cannot continue the recording of a resumed run; leave it out" >&2; exit 2; }
 fi
 scene="${scene:-$PF_ROOT/launch/scenes/settling_sphere.toml}"
 [ -f "$scene" ] || { echo "error: scene file '$scene' not found" >&2; exit 2; }
@@ -199,6 +201,13 @@ write_failed_summary() {  # why steps_completed
 last_reported_step() {
   grep -o '^step [0-9]*' "$out/coupler.log" 2>/dev/null | tail -1 | cut -d' ' -f2
 }
+# A log from this run's start: after the last resume, the lines that resumed run wrote.
+this_run() {
+  for f in "$@"; do
+    [ -f "$f" ] && awk '/^run.sh: resuming from /{n = 0; next} {line[n++] = $0}
+      END {for (i = 0; i < n; i++) print line[i]}' "$f"
+  done
+}
 
 # The coupler was killed (exit status 128 + signal): it could not name itself or write its
 # summary, so this does, with the last step its log reported.
@@ -267,18 +276,19 @@ rm -f "$out"/*.pid
 if [ $status -ne 0 ] && [ ! -s "$out/summary.json" ]; then
   # The coupler went without a summary (it failed to write one, or was stopped and killed
   # here): its own last words first, else the solvers' reason.
-  why=$(grep -h -m1 -E "^coupler: (error|runtime failure): " "$out/coupler.log" 2>/dev/null)
+  why=$(this_run "$out/coupler.log" | grep -m1 -E "^coupler: (error|runtime failure): ")
   [ -n "$why" ] ||
-    why=$(grep -h -m1 -E ": stopped: |: runtime failure: " "$out"/{solid,fluid}.log 2>/dev/null | head -1)
+    why=$(this_run "$out"/{solid,fluid}.log | grep -E ": stopped: |: runtime failure: " | head -1)
   # A solver waiting for STEP n had completed n steps (0 .. n-1); the fewest is the run's.
-  last=$(grep -h -o -m1 'waiting for PF_STEP of step [0-9]*' "$out"/{solid,fluid}.log 2>/dev/null |
-    grep -o '[0-9]*$' | sort -n | head -1)
+  last=$(for role in solid fluid; do
+    this_run "$out/$role.log" | grep -o -m1 'waiting for PF_STEP of step [0-9]*'
+  done | grep -o '[0-9]*$' | sort -n | head -1)
   [ -n "$last" ] || last=$(last_reported_step)
   write_failed_summary "${why:-the coupler ended without a summary}" "${last:-0}"
 fi
 if [ $status -ne 0 ]; then
   for role in solid fluid; do
-    [ -f "$out/$role.log" ] && grep -h -E "error|stopped|failure" "$out/$role.log" | head -3 >&2
+    [ -f "$out/$role.log" ] && this_run "$out/$role.log" | grep -E "error|stopped|failure" | head -3 >&2
   done
   echo "run.sh: run failed (status $status); logs in $out" >&2
   exit 1

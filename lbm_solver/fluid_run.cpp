@@ -124,9 +124,35 @@ bool due(std::int64_t n, std::int64_t every) {
   return every > 0 && n % every == 0;
 }
 
+// In cells wholly inside a particle the scheme moves the fluid with the particle, and the load
+// it reports includes the rate of change of that fluid's momentum: the particle would carry the
+// fluid of its own volume as extra inertia (twice the potential-flow added mass of a sphere).
+// Adds it back: the interior fluid's mass times the change of velocity over the step, its
+// inertia tensor times the change of angular velocity. last: velocity and angular velocity of
+// each particle at the step before (lattice units; the fluid starts at rest).
+void add_interior_inertia(const FluidModel& model, const std::vector<ParticleMotion>& now,
+                          std::vector<double>& last, std::vector<LinkLoad>& raw) {
+  std::vector<InteriorFluid> fluid;
+  model.interior_fluid(fluid);
+  last.resize(6 * now.size(), 0.0);
+  for (std::size_t p = 0; p < now.size() && p < raw.size(); ++p) {
+    double* before = &last[6 * p];
+    double dw[3];
+    for (int a = 0; a < 3; ++a) {
+      raw[p].force[a] += fluid[p].mass * (now[p].v[a] - before[a]);
+      dw[a] = now[p].w[a] - before[3 + a];
+      before[a] = now[p].v[a];
+      before[3 + a] = now[p].w[a];
+    }
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) raw[p].torque[a] += fluid[p].inertia[a][b] * dw[b];
+  }
+}
+
 // What the step loop carries from one step to the next, besides the lattice.
 struct LoopState {
   std::vector<LinkLoad> previous, published;  // raw loads of the last step; what was sent
+  std::vector<double> last_motion;            // v and w of each particle at the last step
   std::vector<std::int32_t> opened_bonds;     // bonds whose channels were opened
   std::uint64_t opened = 0;                   // flow channels opened by broken bonds
   bool warned_fast = false;                   // a particle has passed the Mach bound
@@ -135,27 +161,32 @@ struct LoopState {
 void save_state(const process::ProcessOptions& options, std::int64_t n, const FluidModel& model,
                 const FieldWriter& writer, const ProbeWriter& probes, const LoopState& s) {
   io::StateWriter w(io::state_path(io::checkpoint_folder(options.out, n), "fluid"), "fluid", n,
-                    io::file_id(options.scene));
+                    options.scene_id);
   model.save(w);
   writer.save(w);
   probes.save(w);
   w.tag("fluid run");
-  w.put(s.previous), w.put(s.published), w.put(s.opened_bonds), w.put(s.opened);
+  w.put(s.previous), w.put(s.published), w.put(s.last_motion), w.put(s.opened_bonds);
+  w.put(s.opened);
   w.put(s.warned_fast);
   w.commit();
 }
 
 // Continues from a checkpoint (the channels of the bonds set already): returns its step.
 std::int64_t load_state(const process::ProcessOptions& options, FluidModel& model,
-                        FieldWriter& writer, ProbeWriter& probes, LoopState& s) {
-  io::StateReader r(options.resume, "fluid", io::file_id(options.scene));
+                        FieldWriter& writer, ProbeWriter& probes, std::size_t n_particles,
+                        LoopState& s) {
+  io::StateReader r(options.resume, "fluid", options.scene_id);
   model.load(r);
   writer.load(r);
   probes.load(r);
   r.tag("fluid run");
-  r.get(s.previous), r.get(s.published), r.get(s.opened_bonds), r.get(s.opened);
+  r.get(s.previous), r.get(s.published), r.get(s.last_motion), r.get(s.opened_bonds);
+  r.get(s.opened);
   r.get(s.warned_fast);
   r.finish();
+  for (std::size_t size : {s.previous.size(), s.published.size(), s.last_motion.size() / 6})
+    if (size != 0 && size != n_particles) r.corrupt("its loads do not fit the scene's particles");
   if (!s.opened_bonds.empty()) model.open_channels(s.opened_bonds);
   std::cout << "fluid: resumed from " << options.resume << " at step " << r.step() << std::endl;
   return r.step();
@@ -201,6 +232,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   if (!fluid.solids.empty()) effects.push_back("static_solids");
   if (coupled) effects.push_back("psm_particles");
   if (channels) effects.push_back("flow_channels");
+  if (coupled && fluid.interior_fluid_correction) effects.push_back("interior_fluid_correction");
   session.hello("porefrac_lbm", effects);
 
   const auto model = make_model(setup);
@@ -216,10 +248,10 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     ProbeWriter probes(options.out, fluid.probes, units);
     std::vector<LinkLoad> raw;
     LoopState s;
-    auto& [previous, published, opened_bonds, opened, warned_fast] = s;
+    auto& [previous, published, last_motion, opened_bonds, opened, warned_fast] = s;
     const std::size_t n_particles = particles.ids().size();
     const std::int64_t first =
-        options.resume.empty() ? 0 : load_state(options, *model, writer, probes, s);
+        options.resume.empty() ? 0 : load_state(options, *model, writer, probes, n_particles, s);
     for (std::int64_t n = first;; ++n) {
       const porefrac::step_t cmd = session.next_step(n);
       if (cmd.command == porefrac::step_t::CHECKPOINT)
@@ -258,6 +290,8 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
         session.blowup(n, "fluid: numerical blow-up at step " + std::to_string(n) + ": " +
                               (where.empty() ? "out-of-band state during the update" : where));
       }
+      if (coupled && fluid.interior_fluid_correction)
+        add_interior_inertia(*model, particles.motion(), last_motion, raw);
       average_loads(raw, n == 0 || !fluid.average_force ? raw : previous, published);
       // The solid would reject a non-finite HYDRO and wait for a valid one: report it here.
       for (std::size_t i = 0; i < published.size(); ++i)

@@ -76,6 +76,24 @@ class Model final : public FluidModel {
   std::string locate_blowup() const override { return lbm::locate_blowup(grid_, s_.units.dx); }
   std::size_t boundary_links() const override { return boundaries_.links(); }
   std::size_t partially_saturated_cells() const override { return cov_.slot_cells.size(); }
+  void interior_fluid(std::vector<InteriorFluid>& out) const override {
+    out.assign(particles_.size(), InteriorFluid{});
+    const std::size_t row = static_cast<std::size_t>(grid_.sx), plane = row * grid_.sy;
+    for (const Link& l : cov_.links) {
+      if (l.particle < 0) continue;
+      const ParticleMotion& m = particles_[l.particle];
+      const std::size_t c = l.cell;  // index() inverted: the cell's centre
+      const double r[3] = {static_cast<double>(c % row) - Grid<T>::kLead + 0.5 - m.x[0],
+                           static_cast<double>(c / row % grid_.sy) - 1.0 + 0.5 - m.x[1],
+                           static_cast<double>(c / plane) - 1.0 + 0.5 - m.x[2]};
+      InteriorFluid& f = out[l.particle];
+      f.mass += l.gamma;
+      const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          f.inertia[a][b] += l.gamma * ((a == b ? r2 : 0.0) - r[a] * r[b]);
+    }
+  }
   void save(io::StateWriter& out) const override {
     out.tag("lattice");
     out.put(static_cast<std::uint64_t>(sizeof(T)));

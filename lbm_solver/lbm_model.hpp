@@ -14,6 +14,11 @@
 
 namespace porefrac::lbm {
 
+struct InteriorFluid {
+  double mass = 0.0;
+  double inertia[3][3] = {};
+};
+
 class FluidModel {
  public:
   virtual ~FluidModel() = default;
@@ -37,6 +42,9 @@ class FluidModel {
   virtual std::string locate_blowup() const = 0;
   virtual std::size_t boundary_links() const = 0;
   virtual std::size_t partially_saturated_cells() const = 0;
+  // The fluid inside each particle's imprint of the last set_particles (lattice units): its mass
+  // (sum of the cells' solid fractions) and inertia tensor about the particle's centre.
+  virtual void interior_fluid(std::vector<InteriorFluid>& out) const = 0;
   // Checkpoint: the populations. Channels, particles and the ramp are set again by the run.
   virtual void save(io::StateWriter& out) const = 0;
   virtual void load(io::StateReader& in) = 0;

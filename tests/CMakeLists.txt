@@ -76,6 +76,12 @@ add_test(NAME disk_full
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch/disk_full.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test_runs/disk_full)
 set_tests_properties(disk_full PROPERTIES LABELS integration TIMEOUT 120)
+# The fluid inside a particle, corrected, against Stokes' oscillating sphere.
+add_test(NAME interior_fluid_added_mass
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch/added_mass.py
+                 ${PROJECT_BINARY_DIR}/test_runs/added_mass)
+set_tests_properties(interior_fluid_added_mass PROPERTIES LABELS integration TIMEOUT 240
+                     ENVIRONMENT PF_BUILD=${PROJECT_BINARY_DIR})
 # A run killed with SIGKILL resumes from its checkpoint to byte-identical output; checkpoints of
 # another scene or build are refused.
 add_test(NAME resume_after_kill

@@ -24,8 +24,7 @@ void save_springs(io::StateWriter& out, const std::vector<std::vector<Spring>>& 
 }
 
 void load_springs(io::StateReader& in, std::vector<std::vector<Spring>>& springs) {
-  std::uint64_t n = 0;
-  in.get(n);
+  const std::uint64_t n = in.count(2 * sizeof(std::uint64_t));  // two counts per list at least
   std::vector<std::uint32_t> keys;
   std::vector<Vec3> xi;
   springs.clear();
@@ -33,7 +32,7 @@ void load_springs(io::StateReader& in, std::vector<std::vector<Spring>>& springs
     in.get(keys);
     in.get(xi);
     if (keys.size() != xi.size())
-      throw io::CheckpointError("checkpoint springs: keys and displacements differ in number");
+      in.corrupt("its springs' keys and displacements differ in number");
     auto& list = springs.emplace_back();
     for (std::size_t k = 0; k < keys.size(); ++k) list.push_back({keys[k], xi[k]});
   }

@@ -148,10 +148,13 @@ void CohesionEffect::save(io::StateWriter& out) const {
   out.put(peak_ratio_), out.put(peak_bond_), out.put(peak_time_);
 }
 
-void CohesionEffect::load(io::StateReader& in) {
+void CohesionEffect::load(io::StateReader& in, const Bodies&) {
   in.tag("cohesion");
   in.get(force_), in.get(state_), in.get(breaks_);
   in.get(peak_ratio_), in.get(peak_bond_), in.get(peak_time_);
+  const std::size_t n = bonds_.size();
+  for (std::size_t size : {force_.size(), state_.size(), breaks_.size()})
+    if (size != 0 && size != n) in.corrupt("its bond forces do not fit the scene's bonds");
 }
 
 }  // namespace porefrac::dem

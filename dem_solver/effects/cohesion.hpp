@@ -23,7 +23,7 @@ class CohesionEffect final : public Effect {
   // how far a run that broke nothing was from breaking.
   std::string report() const override;
   void save(io::StateWriter& out) const override;
-  void load(io::StateReader& in) override;
+  void load(io::StateReader& in, const Bodies& b) override;
 
  private:
   Bonds& bonds_;

@@ -51,9 +51,10 @@ class Effect {
   // A line for the end-of-run log (empty: nothing to say).
   virtual std::string report() const { return {}; }
   // Checkpoint: everything the effect keeps between substeps. An effect that keeps nothing
-  // (its forces follow from the bodies, the time and the scene) leaves these empty.
+  // (its forces follow from the bodies, the time and the scene) leaves these empty. load
+  // checks what it reads against the bodies (CheckpointError when it does not fit them).
   virtual void save(io::StateWriter&) const {}
-  virtual void load(io::StateReader&) {}
+  virtual void load(io::StateReader&, const Bodies&) {}
 };
 
 struct Model;

@@ -262,7 +262,7 @@ void ParticleContactEffect::save(io::StateWriter& out) const {
   out.put(deepest_);
 }
 
-void ParticleContactEffect::load(io::StateReader& in) {
+void ParticleContactEffect::load(io::StateReader& in, const Bodies& b) {
   in.tag("particle_contact");
   list_.load(in);
   world_.load(in);
@@ -271,6 +271,14 @@ void ParticleContactEffect::load(io::StateReader& in) {
   in.get(margin_), in.get(reach_), in.get(candidate_builds_), in.get(parallel_);
   in.get(force_), in.get(torque_i_), in.get(torque_j_), in.get(touching_), in.get(depth_);
   in.get(deepest_);
+  const auto& pairs = list_.pairs();
+  const std::size_t na = active_.size();
+  bool fits = springs_.size() == pairs.size() && candidates_.size() == pairs.size() &&
+              force_.size() == na && torque_i_.size() == na && torque_j_.size() == na &&
+              touching_.size() == na && depth_.size() == na && world_.box.size() == b.size();
+  for (const auto& [i, j] : pairs) fits = fits && i >= 0 && j > i && j < static_cast<int>(b.size());
+  for (int p : active_) fits = fits && p >= 0 && p < static_cast<int>(pairs.size());
+  if (!fits) in.corrupt("its particle contacts do not fit the scene's particles");
 }
 
 }  // namespace porefrac::dem

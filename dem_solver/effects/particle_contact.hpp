@@ -23,7 +23,7 @@ class ParticleContactEffect final : public Effect {
   std::size_t active_points() const override;
   std::string deep_overlap(const Bodies& b) override;
   void save(io::StateWriter& out) const override;
-  void load(io::StateReader& in) override;
+  void load(io::StateReader& in, const Bodies& b) override;
   // How often the candidate feature pairs were found (for tests and diagnostics).
   long candidate_builds() const { return candidate_builds_; }
   double feature_margin() const { return margin_; }

@@ -118,11 +118,14 @@ void WallContactEffect::save(io::StateWriter& out) const {
   out.put(depth_);
 }
 
-void WallContactEffect::load(io::StateReader& in) {
+void WallContactEffect::load(io::StateReader& in, const Bodies& b) {
   in.tag("wall_contact");
   world_.load(in);
   load_springs(in, springs_);
   in.get(depth_);
+  if ((!springs_.empty() && springs_.size() != b.size()) ||
+      (!depth_.empty() && depth_.size() != b.size()))
+    in.corrupt("its wall contacts do not fit the scene's particles");
 }
 
 }  // namespace porefrac::dem

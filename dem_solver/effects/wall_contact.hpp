@@ -20,7 +20,7 @@ class WallContactEffect final : public Effect {
   std::size_t active_points() const override;
   std::string deep_overlap(const Bodies& b) override;
   void save(io::StateWriter& out) const override;
-  void load(io::StateReader& in) override;
+  void load(io::StateReader& in, const Bodies& b) override;
 
  private:
   std::vector<Wall> walls_;

@@ -47,7 +47,8 @@ struct FluidSpec {
   std::string particle_shape = "dilated";  // dilated or core (spheropolyhedra only)
   double velocity_scale = 0.0;  // expected largest speed, m/s (0: the solid's, from SHAPES)
   double max_mach = 0.3;
-  bool average_force = true;            // publish the mean load of the last two steps
+  bool average_force = true;               // publish the mean load of the last two steps
+  bool interior_fluid_correction = false;  // add back the inertia of the fluid in the imprints
   double channel_gamma = 0.0;           // solid fraction of intact bonds' flow channels (0: none)
   double channel_permeability = 0.0;    // m^2; when given, channel_gamma is derived from it
   bool open_broken_channels = true;     // fracture-dependent conductivity (seed fig. 7a)

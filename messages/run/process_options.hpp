@@ -25,6 +25,7 @@ struct ProcessOptions {
   double stall_timeout = -1.0;  // s; < 0: use the scene's run.stall_timeout
   bool check_only = false;      // validate the scene and exit (0 or 2), write nothing
   std::string resume;           // checkpoint folder to continue from (empty: start at step 0)
+  std::uint64_t scene_id = 0;   // hash of the scene file as it was loaded (for checkpoints)
 };
 
 // Parses argv; on a bad option prints one line and exits with status 2.

@@ -18,12 +18,14 @@ namespace porefrac::process {
 template <class Load, class Run>
 int solver_main(int argc, char** argv, const std::string& program, const std::string& role,
                 Load load, Run run) {
-  const ProcessOptions options = parse_process_options(argc, argv, program);
+  ProcessOptions options = parse_process_options(argc, argv, program);
   std::optional<decltype(load(options.scene))> state;
   try {
     state.emplace(load(options.scene));
-    // A checkpoint of another build, scene or role is refused before anything is written.
-    if (!options.resume.empty()) io::StateReader(options.resume, role, io::file_id(options.scene));
+    // Checkpoints name the scene as it was read now, whatever happens to the file later; one
+    // of another build, scene or role is refused before anything is written.
+    options.scene_id = io::file_id(options.scene);
+    if (!options.resume.empty()) io::StateReader(options.resume, role, options.scene_id);
   } catch (const scene::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

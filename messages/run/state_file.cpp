@@ -1,5 +1,8 @@
 #include "run/state_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -81,9 +84,19 @@ void StateWriter::bytes(const void* data, std::size_t n) {
   if (n > 0 && !failed_ && std::fwrite(data, 1, n, file_) != n) failed_ = true;
 }
 
+void sync_path(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw write_error(path);
+  const bool ok = ::fsync(fd) == 0;
+  const int err = errno;
+  ::close(fd);
+  if (!ok) throw write_error(path, err);
+}
+
 void StateWriter::commit() {
   errno = 0;
-  failed_ = failed_ || std::fflush(file_) != 0;
+  // On disk, not only in the page cache: a checkpoint must outlive a power cut or a reboot.
+  failed_ = failed_ || std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0;
   const int err = errno;
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
@@ -96,6 +109,7 @@ void StateWriter::commit() {
     std::remove(part_.c_str());
     throw e;
   }
+  sync_path(std::filesystem::path(path_).parent_path().string());  // the rename itself
 }
 
 StateReader::StateReader(const std::string& folder, const std::string& role, std::uint64_t scene)

@@ -35,6 +35,9 @@ struct is_flat : std::bool_constant<!std::is_same_v<T, std::string>> {};
 template <class T, class A>
 struct is_flat<std::vector<T, A>> : std::false_type {};
 
+// fsync of a file or folder (a folder: the names in it); throws write_error naming it.
+void sync_path(const std::string& path);
+
 class StateWriter {
  public:
   // Starts PATH.part; throws write_error when it cannot be created.
@@ -62,7 +65,8 @@ class StateWriter {
     else
       for (const T& e : v) put(e);
   }
-  // Flushes, closes and renames PATH.part to PATH; throws write_error naming PATH.
+  // Flushes, syncs, closes and renames PATH.part to PATH, then syncs its folder; throws
+  // write_error naming PATH.
   void commit();
 
  private:
@@ -88,6 +92,12 @@ class StateReader {
   void get(T& v) {
     bytes(&v, sizeof v);
   }
+  void get(bool& v) {
+    std::uint8_t byte = 0;
+    get(byte);
+    if (byte > 1) corrupt("a flag is neither 0 nor 1 (damaged)");
+    v = byte != 0;
+  }
   void get(std::string& s) {
     s.resize(count(1));
     bytes(s.data(), s.size());
@@ -102,15 +112,16 @@ class StateReader {
       for (T& e : v) get(e);
     }
   }
+  // A saved element count, checked against the bytes left (each element at least `size`).
+  std::uint64_t count(std::size_t size);
   // Reads a count and checks that `expected` (the size the scene gives) is what was saved.
   void expect(std::uint64_t expected, const std::string& what);
   // Throws unless every byte has been read.
   void finish();
+  // Throws CheckpointError "checkpoint FILE: what" (a saved state that does not fit the scene).
+  [[noreturn]] void corrupt(const std::string& what) const;
 
  private:
-  // A saved element count, checked against the bytes left (each element at least `size`).
-  std::uint64_t count(std::size_t size);
-  [[noreturn]] void corrupt(const std::string& what) const;
   std::string path_;
   std::FILE* file_ = nullptr;
   std::uint64_t left_ = 0;

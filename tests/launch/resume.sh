@@ -4,7 +4,8 @@
 # every process) after the checkpoint of step 200, then resumed with `run.sh --resume`; every
 # output file (HDF5 and XDMF) must be byte-identical to an uninterrupted run of the scene
 # without checkpoints. Before that, checkpoints of another scene or another build are refused
-# (exit 2, the reason named) and the killed run's folder is left as it was.
+# (exit 2, the reason named; the scene is changed while the run goes on) and the killed run's
+# folder is left as it was.
 # Usage: resume.sh SOURCE_DIR BUILD_DIR OUT_DIR
 set -uo pipefail
 src="$1" out="$3"
@@ -18,8 +19,15 @@ grep -q '^checkpoint_interval' "$out/cut.toml" || fail "cannot make the scene wi
 "$src/launch/run.sh" "$scene" --out "$out/whole" --no-build >"$out/whole.log" 2>&1 ||
   fail "the uninterrupted run failed (see $out/whole.log)"
 
+cp "$out/cut.toml" "$out/cut.toml.orig"
 setsid "$src/launch/run.sh" "$out/cut.toml" --out "$out/cut" --no-build >"$out/cut.log" 2>&1 &
 pid=$!
+# The scene file is edited while the run goes on: its checkpoints still name the scene it read.
+for _ in $(seq 600); do
+  grep -q "checkpoint of step 100" "$out/cut/coupler.log" 2>/dev/null && break
+  sleep 0.05
+done
+echo "# changed while the run went on" >>"$out/cut.toml"
 for _ in $(seq 600); do
   grep -q "checkpoint of step 200" "$out/cut/coupler.log" 2>/dev/null && break
   sleep 0.05
@@ -42,8 +50,6 @@ refused() {  # expected-message what-was-changed
   grep -q "$1" "$out/refused.log" || fail "$2: the reason is not named: $(cat "$out/refused.log")"
   [ "$(snapshot)" = "$before" ] || fail "$2: the refused resume changed the run's folder"
 }
-cp "$out/cut.toml" "$out/cut.toml.orig"
-echo "# changed" >>"$out/cut.toml"
 refused "was written for another scene" "a changed scene"
 cp "$out/cut.toml.orig" "$out/cut.toml"
 state="$out/cut/checkpoint/step_200/fluid.state"

@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""The inertia of the fluid inside a particle, against Stokes' oscillating sphere.
+
+usage: /usr/bin/python3 tests/launch/added_mass.py OUT_DIR
+
+Runs tests/scenes/oscillating_sphere.toml with fluid.lattice.interior_fluid_correction on (as
+shipped) and off, and fits the force over the last two periods as F = -C rho V a - D v (the
+two-step mean of the raw loads). Stokes (1851; Landau & Lifshitz, Fluid Mechanics, sect. 24)
+gives, for an unbounded incompressible fluid, C = 1/2 + 9 delta / (4 R) and
+D = 6 pi mu R (1 + R / delta), delta = sqrt(2 nu / w). With the correction C must be within 5 %
+of that; without it the sphere carries its interior fluid as well (C about one higher), which the
+test requires to show (C above 1.3 x Stokes). D is printed, not checked: the box walls and the
+resolution of the 4-cell Stokes layer put it about 10 % above the unbounded value.
+"""
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCENE = os.path.join(ROOT, "tests", "scenes", "oscillating_sphere.toml")
+RHO, NU, R, A, W = 1000.0, 1.0e-4, 8.0e-3, 8.0e-4, 12.5
+
+
+def run(out, scene):
+    r = subprocess.run([os.path.join(ROOT, "launch", "run.sh"), scene, "--out", out, "--no-build",
+                        "--force"], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"added_mass: {scene} failed: {r.stderr.strip()[-400:]}")
+
+
+def fit(out):
+    with h5py.File(os.path.join(out, "particles.h5"), "r") as f:
+        t, force = f["time"][:], f["hydro_force"][:, 0, 0]
+    dt = t[1] - t[0]
+    # Row k holds the load of the step that ended at t_k; the mean of two rows removes the
+    # period-two oscillation of covered cells and belongs to t_k - 1.5 dt.
+    mean, tm = 0.5 * (force[2:] + force[1:-1]), t[2:] - 1.5 * dt
+    sel = tm > tm[-1] - 2 * 2 * math.pi / W
+    v, a = A * W * np.cos(W * tm[sel]), -A * W * W * np.sin(W * tm[sel])
+    volume = 4.0 / 3.0 * math.pi * R**3
+    m = np.column_stack([-RHO * volume * a, -v])
+    (c, d), *_ = np.linalg.lstsq(m, mean[sel], rcond=None)
+    residual = np.sqrt(np.mean((mean[sel] - m @ [c, d]) ** 2) / np.mean(mean[sel] ** 2))
+    return c, d, residual
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    out = sys.argv[1]
+    os.makedirs(out, exist_ok=True)
+    off = os.path.join(out, "uncorrected.toml")
+    with open(SCENE) as f:
+        text = f.read()
+    assert "interior_fluid_correction = true" in text
+    with open(off, "w") as f:
+        f.write(text.replace("interior_fluid_correction = true", "interior_fluid_correction = false"))
+    run(os.path.join(out, "corrected"), SCENE)
+    run(os.path.join(out, "uncorrected"), off)
+    delta = math.sqrt(2 * NU / W)
+    c_ref, d_ref = 0.5 + 9 * delta / (4 * R), 6 * math.pi * RHO * NU * R * (1 + R / delta)
+    ok = True
+    for name in ("corrected", "uncorrected"):
+        c, d, res = fit(os.path.join(out, name))
+        print(f"added_mass: {name}: C = {c:.4f} ({100 * (c / c_ref - 1):+.1f} % against Stokes "
+              f"{c_ref:.4f}), D = {d:.4g} N s/m ({100 * (d / d_ref - 1):+.1f} % against "
+              f"{d_ref:.4g}), fit residual {100 * res:.1f} %")
+        if res > 0.03:
+            ok = False
+            print(f"added_mass: FAIL {name}: the force is not of the fitted form")
+        if name == "corrected" and abs(c / c_ref - 1) > 0.05:
+            ok = False
+            print("added_mass: FAIL: with the correction C is not within 5 % of Stokes")
+        if name == "uncorrected" and c < 1.3 * c_ref:
+            ok = False
+            print("added_mass: FAIL: without the correction the interior fluid's inertia is gone")
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
