@@ -220,6 +220,7 @@ int LockStepClock::run() {
     return 1;
   }
   if (!write_summary("ok", "")) return 1;
+  report_time_split();
   // A finished run needs no checkpoint.
   std::error_code ec;
   std::filesystem::remove_all(options_.out + "/checkpoint", ec);

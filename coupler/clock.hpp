@@ -38,6 +38,9 @@ class LockStepClock {
   std::string stuck_peer(const std::vector<std::string>& pending);
   void collect_failures(std::int64_t n);
   void report_progress(std::int64_t n, bool force);
+  // Prints, per step and solver, the time computing (and the part of it on messages) and
+  // waiting.
+  void report_time_split() const;
   // The coupler's part of the checkpoint of step n (the failures of steps before n), then the
   // commit; a solver that wrote no state turns checkpoints off with a warning.
   void checkpoint(std::int64_t n, CheckpointPlan& plan);

@@ -1,4 +1,5 @@
 // summary.json: what ran, for how long, and where the time went.
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -59,10 +60,11 @@ bool LockStepClock::write_summary(const std::string& status, const std::string& 
       << ", \"effects\": " << string_list(effects_.at(role));
     if (auto it = last_done_.find(role); it != last_done_.end()) {
       const porefrac::done_t& d = it->second;
-      j << ", \"compute_s\": " << d.compute_s << ", \"wait_s\": " << d.wait_s
-        << ", \"resend_requests\": " << d.resends << ", \"dropped\": " << d.dropped
-        << ", \"stale\": " << d.stale << ", \"foreign\": " << d.foreign
-        << ", \"malformed\": " << d.malformed << ", \"final_checksum\": " << d.checksum;
+      j << ", \"compute_s\": " << d.compute_s << ", \"exchange_s\": " << d.exchange_s
+        << ", \"wait_s\": " << d.wait_s << ", \"resend_requests\": " << d.resends
+        << ", \"dropped\": " << d.dropped << ", \"stale\": " << d.stale
+        << ", \"foreign\": " << d.foreign << ", \"malformed\": " << d.malformed
+        << ", \"final_checksum\": " << d.checksum;
     }
     j << "}";
   }
@@ -79,6 +81,17 @@ bool LockStepClock::write_summary(const std::string& status, const std::string& 
     return false;
   }
   return true;
+}
+
+void LockStepClock::report_time_split() const {
+  const double steps = static_cast<double>(std::max<std::int64_t>(1, scene_.run.steps - first_));
+  for (const auto& [role, d] : last_done_)
+    std::printf(
+        "coupler: %s, per step over the run (start-up included): %.3g ms computing "
+        "(%.3g ms of it on messages), %.3g ms waiting\n",
+        role.c_str(), 1e3 * d.compute_s / steps, 1e3 * d.exchange_s / steps,
+        1e3 * d.wait_s / steps);
+  std::fflush(stdout);
 }
 
 }  // namespace porefrac::coupler

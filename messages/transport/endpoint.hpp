@@ -61,6 +61,21 @@ std::int64_t step_of(const T& m) {
     return channel::kOnce;
 }
 
+// Adds the lifetime of the object to a running total of seconds.
+class ExchangeTimer {
+ public:
+  explicit ExchangeTimer(double& total) : total_(total), t0_(std::chrono::steady_clock::now()) {}
+  ~ExchangeTimer() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  ExchangeTimer(const ExchangeTimer&) = delete;
+  ExchangeTimer& operator=(const ExchangeTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 class Endpoint {
  public:
   explicit Endpoint(const EndpointOptions& options);
@@ -71,6 +86,7 @@ class Endpoint {
   // std::length_error for a message that receivers would refuse (above a WireLimits limit).
   template <class T>
   void publish(const std::string& channel, const T& msg) {
+    const ExchangeTimer timer(exchange_s_);
     std::vector<std::uint8_t> bytes(msg.getEncodedSize());
     if (msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())) !=
         static_cast<int>(bytes.size()))
@@ -96,6 +112,7 @@ class Endpoint {
     auto& box = boxes_[channel];
     auto it = box.messages.find(step);
     if (it == box.messages.end()) return std::nullopt;
+    const ExchangeTimer timer(exchange_s_);
     T msg{};  // these bytes passed check_encoding() and decoded once already in receive()
     msg.decode(it->second.data(), 0, static_cast<int>(it->second.size()));
     box.messages.erase(box.messages.begin(), std::next(it));
@@ -120,6 +137,9 @@ class Endpoint {
 
   const Counters& counters() const { return counters_; }
   double wait_seconds() const { return wait_s_; }
+  // Seconds spent encoding and publishing, and decoding what was taken (the checks and first
+  // decode of arriving datagrams run while waiting, and count as waiting).
+  double exchange_seconds() const { return exchange_s_; }
   std::int64_t run_id() const { return options_.run_id; }
   const std::string& url() const { return url_; }  // as opened (bus_url)
 
@@ -192,7 +212,7 @@ class Endpoint {
   lcm::LCM lcm_;
   FaultInjector faults_;
   Counters counters_;
-  double wait_s_ = 0.0;
+  double wait_s_ = 0.0, exchange_s_ = 0.0;
   std::map<std::string, Kept> kept_;
   std::map<std::string, Mailbox> boxes_;
 };

@@ -67,6 +67,7 @@ porefrac::done_t SolverSession::make_done(std::int64_t step, std::int64_t checks
   d.n_failures = 0;
   d.compute_s = compute_seconds();
   d.wait_s = ep_.wait_seconds();
+  d.exchange_s = ep_.exchange_seconds();
   const Counters& c = ep_.counters();
   d.foreign = c.foreign;
   d.stale = c.stale;

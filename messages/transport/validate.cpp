@@ -238,7 +238,7 @@ std::string check_encoding<porefrac::done_t>(const void* data, std::size_t size,
   w.string("role");
   w.skip(kI64 + kI8, "checksum, health");
   w.string("detail");
-  w.skip(kI32 + 2 * kF64 + 5 * kI64, "n_failures .. resends");
+  w.skip(kI32 + 2 * kF64 + 5 * kI64 + kF64, "n_failures .. exchange_s");
   return w.end();
 }
 
@@ -363,7 +363,8 @@ std::string validate(const porefrac::hydro_t& m) {
 
 std::string validate(const porefrac::done_t& m) {
   if (m.role.empty()) return "empty role";
-  if (!std::isfinite(m.compute_s) || !std::isfinite(m.wait_s)) return "non-finite timing";
+  if (!std::isfinite(m.compute_s) || !std::isfinite(m.wait_s) || !std::isfinite(m.exchange_s))
+    return "non-finite timing";
   if (m.n_failures < 0) return "negative failure count";
   return "";
 }

@@ -129,7 +129,7 @@ inline Fields fields(const done_t& m) {
   f.str(m.role);
   f.fixed(9);
   f.str(m.detail);
-  f.fixed(4 + 16 + 40);
+  f.fixed(4 + 16 + 40 + 8);
   return f;
 }
 inline Fields fields(const failure_t& m) {
