@@ -5,6 +5,7 @@ add_library(porefrac_lbm_lib
   coverage.cpp
   collide_stream.cpp
   fields.cpp
+  interior_inertia.cpp
   lbm_model.cpp
   cell_area.cpp
   flow_channels.cpp

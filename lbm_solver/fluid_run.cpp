@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "interior_inertia.hpp"
 #include "lbm_model.hpp"
 #include "particle_map.hpp"
 #include "probes.hpp"
@@ -122,31 +123,6 @@ bool finite_load(const LinkLoad& l) {
 
 bool due(std::int64_t n, std::int64_t every) {
   return every > 0 && n % every == 0;
-}
-
-// In cells wholly inside a particle the scheme moves the fluid with the particle, and the load
-// it reports includes the rate of change of that fluid's momentum: the particle would carry the
-// fluid of its own volume as extra inertia (twice the potential-flow added mass of a sphere).
-// Adds it back: the interior fluid's mass times the change of velocity over the step, its
-// inertia tensor times the change of angular velocity. last: velocity and angular velocity of
-// each particle at the step before (lattice units; the fluid starts at rest).
-void add_interior_inertia(const FluidModel& model, const std::vector<ParticleMotion>& now,
-                          std::vector<double>& last, std::vector<LinkLoad>& raw) {
-  std::vector<InteriorFluid> fluid;
-  model.interior_fluid(fluid);
-  last.resize(6 * now.size(), 0.0);
-  for (std::size_t p = 0; p < now.size() && p < raw.size(); ++p) {
-    double* before = &last[6 * p];
-    double dw[3];
-    for (int a = 0; a < 3; ++a) {
-      raw[p].force[a] += fluid[p].mass * (now[p].v[a] - before[a]);
-      dw[a] = now[p].w[a] - before[3 + a];
-      before[a] = now[p].v[a];
-      before[3 + a] = now[p].w[a];
-    }
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) raw[p].torque[a] += fluid[p].inertia[a][b] * dw[b];
-  }
 }
 
 // What the step loop carries from one step to the next, besides the lattice.

@@ -2,6 +2,7 @@
 // the sign of the hydrodynamic force (erratum on seed eqs. 15-16).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -9,6 +10,7 @@
 #include "collide_stream.hpp"
 #include "coverage.hpp"
 #include "fields.hpp"
+#include "lbm_model.hpp"
 
 using namespace porefrac::lbm;
 
@@ -37,6 +39,41 @@ TEST(Psm, SampledSphereVolumeConvergesToExact) {
     EXPECT_LT(error, depth == 1 ? 0.02 : 0.003) << "depth " << depth;
     EXPECT_LE(error, previous_error * 1.05);
     previous_error = error;
+  }
+}
+
+// The fluid inside an imprint (fluid.lattice.interior_fluid_correction): a sphere's interior
+// fluid has the sphere's volume and the inertia of a uniform ball, 2/5 M r^2 about its centre,
+// in both precisions (whose grids are padded differently). Each cell's share sits at the cell's
+// centre, which puts the edge cells' mass a little outside: the inertia is 1.1 % high at
+// r = 6.3 cells, and the error falls with r.
+TEST(Psm, InteriorFluidOfASphereHasTheMassAndInertiaOfABall) {
+  for (bool single : {false, true}) {
+    double previous = 1.0;
+    for (double r : {6.3, 12.6}) {
+      ModelSetup s;
+      s.cells = {32, 32, 32};
+      s.sampling_depth = 4;
+      s.single_precision = single;
+      auto m = make_model(s);
+      const double mass = 4.0 / 3.0 * std::numbers::pi * r * r * r, ball = 0.4 * mass * r * r;
+      std::vector<ParticleMotion> p(1);
+      p[0] = ParticleMotion{{16.2, 15.7, 16.4}, {0, 0, 0}, {0, 0, 0}, r};
+      m->set_particles(p);
+      std::vector<InteriorFluid> f;
+      m->interior_fluid(f);
+      ASSERT_EQ(f.size(), 1u);
+      EXPECT_NEAR(f[0].mass, mass, 0.003 * mass) << "single " << single << ", r " << r;
+      double worst = 0.0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          if (a != b) EXPECT_LT(std::abs(f[0].inertia[a][b]), 1e-3 * ball);
+          if (a == b) worst = std::max(worst, std::abs(f[0].inertia[a][a] / ball - 1.0));
+        }
+      EXPECT_LT(worst, 0.02) << "single " << single << ", r " << r;
+      EXPECT_LT(worst, 0.6 * previous) << "single " << single << ", r " << r;
+      previous = worst;
+    }
   }
 }
 
