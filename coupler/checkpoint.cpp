@@ -10,16 +10,9 @@
 
 namespace porefrac::coupler {
 namespace fs = std::filesystem;
-namespace {
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
 
 CheckpointPlan::CheckpointPlan(const scene::RunSpec& run, std::int64_t first)
-    : wall_s_(run.checkpoint_wall), first_(first), last_wall_(now_s()) {
+    : wall_s_(run.checkpoint_wall), first_(first), last_wall_(Clock::now()) {
   if (run.checkpoint_simulated > 0.0)
     every_steps_ = std::max<std::int64_t>(
         1, static_cast<std::int64_t>(std::llround(run.checkpoint_simulated / run.dt)));
@@ -28,8 +21,9 @@ CheckpointPlan::CheckpointPlan(const scene::RunSpec& run, std::int64_t first)
 bool CheckpointPlan::due(std::int64_t n) {
   if (n <= first_) return false;
   if (every_steps_ > 0 && n % every_steps_ == 0) return true;
-  if (wall_s_ > 0.0 && now_s() - last_wall_ >= wall_s_) {
-    last_wall_ = now_s();
+  if (wall_s_ > 0.0 &&
+      std::chrono::duration<double>(Clock::now() - last_wall_).count() >= wall_s_) {
+    last_wall_ = Clock::now();
     return true;
   }
   return false;

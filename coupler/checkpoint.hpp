@@ -5,6 +5,7 @@
 // coupler once both have answered DONE n); then OUT/checkpoint/latest is replaced, as a whole,
 // by a file naming n and the scene, and older checkpoints are removed. A kill at any moment
 // leaves `latest` naming a complete checkpoint.
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,8 +25,9 @@ class CheckpointPlan {
  private:
   std::int64_t every_steps_ = 0;  // simulated interval in steps; 0: none
   double wall_s_ = 0.0;           // wall interval, s; 0: none
+  using Clock = std::chrono::steady_clock;
   std::int64_t first_;
-  double last_wall_;
+  Clock::time_point last_wall_;
 };
 
 // Commits the checkpoint of step n when every role's state file is there: returns false, and

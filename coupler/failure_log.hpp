@@ -14,11 +14,11 @@ class FailureLog {
   std::int64_t tensile() const { return tensile_; }
   void save(io::StateWriter& out) const {
     h5_.save(out);
-    out.put(count_), out.put(tensile_);
+    out.all(count_, tensile_);
   }
   void load(io::StateReader& in) {
     h5_.restore(in);
-    in.get(count_), in.get(tensile_);
+    in.all(count_, tensile_);
   }
 
  private:

@@ -15,8 +15,7 @@ int main(int argc, char** argv) {
     scene = scene::load_run_scene(options.scene);
     // Checkpoints name the scene as it was read now; one of another build or scene is
     // refused before anything is written.
-    options.scene_id = io::file_id(options.scene);
-    if (!options.resume.empty()) io::StateReader(options.resume, "coupler", options.scene_id);
+    options.scene_id = io::scene_for_checkpoints(options.scene, options.resume, "coupler");
   } catch (const scene::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -157,11 +157,9 @@ std::unique_ptr<Model> build_model(const SolidScene& s) {
 void Model::save(io::StateWriter& out) const {
   out.tag("bodies");
   out.put(static_cast<std::uint64_t>(bodies.size()));
-  out.put(bodies.x), out.put(bodies.v), out.put(bodies.omega), out.put(bodies.q);
+  out.all(bodies.x, bodies.v, bodies.omega, bodies.q);
   out.tag("bonds");
-  out.put(bonds.intact);
-  out.put(hydro.force), out.put(hydro.torque);
-  out.put(critical), out.put(most_contacts);
+  out.all(bonds.intact, hydro.force, hydro.torque, critical, most_contacts);
   for (const auto& e : effects) {
     out.tag(e->name());
     e->save(out);
@@ -171,17 +169,15 @@ void Model::save(io::StateWriter& out) const {
 void Model::load(io::StateReader& in) {
   in.tag("bodies");
   in.expect(bodies.size(), "particles");
-  in.get(bodies.x), in.get(bodies.v), in.get(bodies.omega), in.get(bodies.q);
+  in.all(bodies.x, bodies.v, bodies.omega, bodies.q);
   in.tag("bonds");
   const std::size_t n_bonds = bonds.size();
-  in.get(bonds.intact);
-  in.get(hydro.force), in.get(hydro.torque);
+  in.all(bonds.intact, hydro.force, hydro.torque, critical, most_contacts);
   const std::size_t n = bodies.size();
   if (bodies.x.size() != n || bodies.v.size() != n || bodies.omega.size() != n ||
       bodies.q.size() != n || bonds.intact.size() != n_bonds || hydro.force.size() != n ||
       hydro.torque.size() != n)
-    throw io::CheckpointError("checkpoint of the solid does not match the scene's particles");
-  in.get(critical), in.get(most_contacts);
+    in.corrupt("its particles and bonds do not fit the scene's");
   for (const auto& e : effects) {
     in.tag(e->name());
     e->load(in, bodies);

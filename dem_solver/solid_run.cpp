@@ -73,8 +73,7 @@ void save_state(const std::string& out, std::int64_t n, std::uint64_t scene_id, 
   w.tag("particle output");
   writer.save(w);
   w.tag("solid run");
-  w.put(broken);
-  w.put(total_breaks);
+  w.all(broken, total_breaks);
   w.commit();
 }
 
@@ -87,8 +86,7 @@ std::int64_t load_state(const process::ProcessOptions& options, Model& model,
   r.tag("particle output");
   writer.load(r);
   r.tag("solid run");
-  r.get(broken);
-  r.get(total_breaks);
+  r.all(broken, total_breaks);
   r.finish();
   std::cout << "solid: resumed from " << options.resume << " at step " << r.step() << std::endl;
   return r.step();

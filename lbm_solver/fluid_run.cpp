@@ -132,6 +132,10 @@ struct LoopState {
   std::vector<std::int32_t> opened_bonds;     // bonds whose channels were opened
   std::uint64_t opened = 0;                   // flow channels opened by broken bonds
   bool warned_fast = false;                   // a particle has passed the Mach bound
+  template <class Archive, class Self>
+  static void members(Archive& a, Self& s) {
+    a.all(s.previous, s.published, s.last_motion, s.opened_bonds, s.opened, s.warned_fast);
+  }
 };
 
 void save_state(const process::ProcessOptions& options, std::int64_t n, const FluidModel& model,
@@ -142,9 +146,7 @@ void save_state(const process::ProcessOptions& options, std::int64_t n, const Fl
   writer.save(w);
   probes.save(w);
   w.tag("fluid run");
-  w.put(s.previous), w.put(s.published), w.put(s.last_motion), w.put(s.opened_bonds);
-  w.put(s.opened);
-  w.put(s.warned_fast);
+  LoopState::members(w, s);
   w.commit();
 }
 
@@ -157,9 +159,7 @@ std::int64_t load_state(const process::ProcessOptions& options, FluidModel& mode
   writer.load(r);
   probes.load(r);
   r.tag("fluid run");
-  r.get(s.previous), r.get(s.published), r.get(s.last_motion), r.get(s.opened_bonds);
-  r.get(s.opened);
-  r.get(s.warned_fast);
+  LoopState::members(r, s);
   r.finish();
   for (std::size_t size : {s.previous.size(), s.published.size(), s.last_motion.size() / 6})
     if (size != 0 && size != n_particles) r.corrupt("its loads do not fit the scene's particles");

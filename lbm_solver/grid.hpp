@@ -53,6 +53,12 @@ class Grid {
            static_cast<std::size_t>(sx) *
                (static_cast<std::size_t>(j + 1) + static_cast<std::size_t>(sy) * (k + 1));
   }
+  std::array<int, 3> coords(std::size_t cell) const {  // index() inverted
+    const std::size_t row = cell / static_cast<std::size_t>(sx);
+    return {static_cast<int>(cell % static_cast<std::size_t>(sx)) - kLead,
+            static_cast<int>(row % static_cast<std::size_t>(sy)) - 1,
+            static_cast<int>(row / static_cast<std::size_t>(sy)) - 1};
+  }
   bool interior(int i, int j, int k) const {
     return i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz;
   }

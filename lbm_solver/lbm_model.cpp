@@ -78,14 +78,11 @@ class Model final : public FluidModel {
   std::size_t partially_saturated_cells() const override { return cov_.slot_cells.size(); }
   void interior_fluid(std::vector<InteriorFluid>& out) const override {
     out.assign(particles_.size(), InteriorFluid{});
-    const std::size_t row = static_cast<std::size_t>(grid_.sx), plane = row * grid_.sy;
     for (const Link& l : cov_.links) {
       if (l.particle < 0) continue;
       const ParticleMotion& m = particles_[l.particle];
-      const std::size_t c = l.cell;  // index() inverted: the cell's centre
-      const double r[3] = {static_cast<double>(c % row) - Grid<T>::kLead + 0.5 - m.x[0],
-                           static_cast<double>(c / row % grid_.sy) - 1.0 + 0.5 - m.x[1],
-                           static_cast<double>(c / plane) - 1.0 + 0.5 - m.x[2]};
+      const auto ijk = grid_.coords(l.cell);  // the cell's centre, from the particle's
+      const double r[3] = {ijk[0] + 0.5 - m.x[0], ijk[1] + 0.5 - m.x[1], ijk[2] + 0.5 - m.x[2]};
       InteriorFluid& f = out[l.particle];
       f.mass += l.gamma;
       const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];

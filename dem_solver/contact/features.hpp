@@ -63,13 +63,11 @@ struct WorldShapes {
   // reads them).
   void update(const Bodies& b, bool feature_boxes = true);
   // Checkpoint: every member, so that what a substep leaves as it was stays so.
-  void save(io::StateWriter& out) const {
-    out.put(vbegin), out.put(fbegin), out.put(ebegin), out.put(vertices), out.put(normals);
-    out.put(box), out.put(face_box), out.put(edge_box);
-  }
-  void load(io::StateReader& in) {
-    in.get(vbegin), in.get(fbegin), in.get(ebegin), in.get(vertices), in.get(normals);
-    in.get(box), in.get(face_box), in.get(edge_box);
+  void save(io::StateWriter& out) const { members(out, *this); }
+  void load(io::StateReader& in) { members(in, *this); }
+  template <class Archive, class Self>
+  static void members(Archive& a, Self& s) {
+    a.all(s.vbegin, s.fbegin, s.ebegin, s.vertices, s.normals, s.box, s.face_box, s.edge_box);
   }
 };
 

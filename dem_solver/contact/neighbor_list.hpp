@@ -20,16 +20,8 @@ class NeighborList {
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
   long builds() const { return builds_; }
   double skin() const { return skin_; }
-  void save(io::StateWriter& out) const {
-    out.put(x0_);
-    out.put(pairs_);
-    out.put(builds_);
-  }
-  void load(io::StateReader& in) {
-    in.get(x0_);
-    in.get(pairs_);
-    in.get(builds_);
-  }
+  void save(io::StateWriter& out) const { out.all(x0_, pairs_, builds_); }
+  void load(io::StateReader& in) { in.all(x0_, pairs_, builds_); }
 
  private:
   double skin_;

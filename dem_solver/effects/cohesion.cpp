@@ -144,14 +144,12 @@ void CohesionEffect::add_stiffness(const Bodies&, std::vector<double>& k) const 
 // The bonds themselves (which hold) are the model's, saved with it.
 void CohesionEffect::save(io::StateWriter& out) const {
   out.tag("cohesion");
-  out.put(force_), out.put(state_), out.put(breaks_);
-  out.put(peak_ratio_), out.put(peak_bond_), out.put(peak_time_);
+  out.all(force_, state_, breaks_, peak_ratio_, peak_bond_, peak_time_);
 }
 
 void CohesionEffect::load(io::StateReader& in, const Bodies&) {
   in.tag("cohesion");
-  in.get(force_), in.get(state_), in.get(breaks_);
-  in.get(peak_ratio_), in.get(peak_bond_), in.get(peak_time_);
+  in.all(force_, state_, breaks_, peak_ratio_, peak_bond_, peak_time_);
   const std::size_t n = bonds_.size();
   for (std::size_t size : {force_.size(), state_.size(), breaks_.size()})
     if (size != 0 && size != n) in.corrupt("its bond forces do not fit the scene's bonds");

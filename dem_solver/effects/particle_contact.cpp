@@ -251,15 +251,18 @@ EffectBuilder read_particle_contact(const scene::TableReader& solid, const scene
   };
 }
 
+template <class Archive, class Self>
+void ParticleContactEffect::members(Archive& a, Self& s) {
+  a.all(s.candidates_, s.active_, s.x_ref_, s.q_ref_, s.margin_, s.reach_, s.candidate_builds_,
+        s.parallel_, s.force_, s.torque_i_, s.torque_j_, s.touching_, s.depth_, s.deepest_);
+}
+
 void ParticleContactEffect::save(io::StateWriter& out) const {
   out.tag("particle_contact");
   list_.save(out);
   world_.save(out);
   save_springs(out, springs_);
-  out.put(candidates_), out.put(active_), out.put(x_ref_), out.put(q_ref_);
-  out.put(margin_), out.put(reach_), out.put(candidate_builds_), out.put(parallel_);
-  out.put(force_), out.put(torque_i_), out.put(torque_j_), out.put(touching_), out.put(depth_);
-  out.put(deepest_);
+  members(out, *this);
 }
 
 void ParticleContactEffect::load(io::StateReader& in, const Bodies& b) {
@@ -267,10 +270,7 @@ void ParticleContactEffect::load(io::StateReader& in, const Bodies& b) {
   list_.load(in);
   world_.load(in);
   load_springs(in, springs_);
-  in.get(candidates_), in.get(active_), in.get(x_ref_), in.get(q_ref_);
-  in.get(margin_), in.get(reach_), in.get(candidate_builds_), in.get(parallel_);
-  in.get(force_), in.get(torque_i_), in.get(torque_j_), in.get(touching_), in.get(depth_);
-  in.get(deepest_);
+  members(in, *this);
   const auto& pairs = list_.pairs();
   const std::size_t na = active_.size();
   bool fits = springs_.size() == pairs.size() && candidates_.size() == pairs.size() &&

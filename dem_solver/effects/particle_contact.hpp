@@ -34,6 +34,9 @@ class ParticleContactEffect final : public Effect {
   // True when some core may have moved by more than half the margin since find_candidates.
   bool candidates_stale(const Bodies& b) const;
   void find_candidates(const Bodies& b);
+  // The members a checkpoint holds besides the lists and springs, in one order for both ways.
+  template <class Archive, class Self>
+  static void members(Archive& a, Self& s);
   std::unique_ptr<ContactLaw> law_;
   NeighborList list_;
   WorldShapes world_;

@@ -141,14 +141,14 @@ void H5Series::restore(StateReader& in) {
     std::string name;
     in.get(name);
     if (name != added_[k] || sets_.at(name).rows != 0)
-      throw CheckpointError("checkpoint does not match " + path_ + " (dataset " + name + ")");
+      in.corrupt("it does not match " + path_ + " (dataset " + name + ")");
     in.get(values[k]);
   }
   std::vector<std::int32_t> calls;
   in.get(calls);
   // The saved calls begin with those the writer's constructor has just made again.
   if (calls.size() < calls_.size() || !std::equal(calls_.begin(), calls_.end(), calls.begin()))
-    throw CheckpointError("checkpoint of " + path_ + " was written by another writer");
+    in.corrupt("its " + path_ + " was written by another writer");
   std::vector<std::size_t> next(added_.size(), 0);
   for (std::size_t i = calls_.size(); i < calls.size(); ++i) {
     const std::int32_t c = calls[i];
@@ -157,12 +157,15 @@ void H5Series::restore(StateReader& in) {
       continue;
     }
     const std::size_t k = static_cast<std::size_t>(c);
-    if (c < 0 || k >= added_.size() ||
-        (next[k] + 1) * sets_.at(added_[k]).row_values > values[k].size())
-      throw CheckpointError("checkpoint of " + path_ + " is damaged (its calls and rows differ)");
-    append(added_[k], values[k].data() + next[k] * sets_.at(added_[k]).row_values);
+    const hsize_t width = k < added_.size() ? sets_.at(added_[k]).row_values : 0;
+    if (c < 0 || k >= added_.size() || (next[k] + 1) * width > values[k].size())
+      in.corrupt("its calls and rows of " + path_ + " differ (damaged)");
+    append(added_[k], values[k].data() + next[k] * width);
     ++next[k];
   }
+  for (std::size_t k = 0; k < added_.size(); ++k)
+    if (next[k] * sets_.at(added_[k]).row_values != values[k].size())
+      in.corrupt("its calls and rows of " + path_ + " differ (damaged)");
 }
 
 void write_fields(const std::string& path, const std::vector<FieldArray>& fields) {

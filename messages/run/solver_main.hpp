@@ -24,8 +24,7 @@ int solver_main(int argc, char** argv, const std::string& program, const std::st
     state.emplace(load(options.scene));
     // Checkpoints name the scene as it was read now, whatever happens to the file later; one
     // of another build, scene or role is refused before anything is written.
-    options.scene_id = io::file_id(options.scene);
-    if (!options.resume.empty()) io::StateReader(options.resume, role, options.scene_id);
+    options.scene_id = io::scene_for_checkpoints(options.scene, options.resume, role);
   } catch (const scene::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

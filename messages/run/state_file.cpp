@@ -178,4 +178,11 @@ void StateReader::finish() {
   if (left_ != 0) corrupt(std::to_string(left_) + " bytes left unread (damaged)");
 }
 
+std::uint64_t scene_for_checkpoints(const std::string& scene, const std::string& resume,
+                                    const std::string& role) {
+  const std::uint64_t id = file_id(scene);
+  if (!resume.empty()) StateReader(resume, role, id);
+  return id;
+}
+
 }  // namespace porefrac::io

@@ -24,6 +24,12 @@ std::uint64_t executable_id();
 // Hash of a file's bytes; throws CheckpointError when it cannot be read.
 std::uint64_t file_id(const std::string& path);
 
+// The hash of the scene file as it is now, which every checkpoint of the run names; when resume
+// (a checkpoint folder) is given, its state file for role is checked first: CheckpointError
+// when it is another build's, scene's or role's. Called once, right after the scene is read.
+std::uint64_t scene_for_checkpoints(const std::string& scene, const std::string& resume,
+                                    const std::string& role);
+
 // OUT/checkpoint/step_<n>: the folder of the checkpoint taken at the start of step n.
 std::string checkpoint_folder(const std::string& out, std::int64_t step);
 // The file of one role in a checkpoint folder: FOLDER/<role>.state.
@@ -64,6 +70,12 @@ class StateWriter {
       bytes(v.data(), v.size() * sizeof(T));
     else
       for (const T& e : v) put(e);
+  }
+  // Several values in order. A class lists its members once, in a template that calls all() on
+  // either a StateWriter or a StateReader, so that saving and loading cannot disagree.
+  template <class... T>
+  void all(const T&... v) {
+    (put(v), ...);
   }
   // Flushes, syncs, closes and renames PATH.part to PATH, then syncs its folder; throws
   // write_error naming PATH.
@@ -111,6 +123,10 @@ class StateReader {
       v.resize(count(sizeof(std::uint64_t)));
       for (T& e : v) get(e);
     }
+  }
+  template <class... T>
+  void all(T&... v) {
+    (get(v), ...);
   }
   // A saved element count, checked against the bytes left (each element at least `size`).
   std::uint64_t count(std::size_t size);

@@ -67,8 +67,11 @@ TEST(Psm, InteriorFluidOfASphereHasTheMassAndInertiaOfABall) {
       double worst = 0.0;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) {
-          if (a != b) EXPECT_LT(std::abs(f[0].inertia[a][b]), 1e-3 * ball);
-          if (a == b) worst = std::max(worst, std::abs(f[0].inertia[a][a] / ball - 1.0));
+          if (a != b) {
+            EXPECT_LT(std::abs(f[0].inertia[a][b]), 1e-3 * ball);
+          } else {
+            worst = std::max(worst, std::abs(f[0].inertia[a][a] / ball - 1.0));
+          }
         }
       EXPECT_LT(worst, 0.02) << "single " << single << ", r " << r;
       EXPECT_LT(worst, 0.6 * previous) << "single " << single << ", r " << r;
