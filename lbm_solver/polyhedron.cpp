@@ -99,4 +99,17 @@ double ConvexPolyhedron::signed_distance(const Point& p) const {
   return out ? outside : inside;
 }
 
+ConvexPolyhedron box_polyhedron(double hx, double hy, double hz) {
+  return ConvexPolyhedron(
+      {{-hx, -hy, -hz},
+       {hx, -hy, -hz},
+       {hx, hy, -hz},
+       {-hx, hy, -hz},
+       {-hx, -hy, hz},
+       {hx, -hy, hz},
+       {hx, hy, hz},
+       {-hx, hy, hz}},
+      {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}});
+}
+
 }  // namespace porefrac::lbm

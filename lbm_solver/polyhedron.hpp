@@ -36,4 +36,7 @@ class ConvexPolyhedron {
   double prism_height_ = 0.0;
 };
 
+// An axis-aligned box of half-widths hx, hy, hz centred on the body origin (a right prism).
+ConvexPolyhedron box_polyhedron(double hx, double hy, double hz);
+
 }  // namespace porefrac::lbm

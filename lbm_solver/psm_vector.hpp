@@ -1,9 +1,12 @@
 #pragma once
 // The partially saturated collision of psm_cell.hpp on the W cells of one vector of a double
-// lattice, with the same operations per lane in the same order, so the same bits: a cell's
-// first link is done in every lane at once, then its second, and so on (lanes without that
-// link keep their value). Uncovered lanes get the fluid update (B = 0). Only for functions
-// compiled for a vector instruction set (see simd.hpp).
+// lattice, with the same operations per lane in the same order, so the same bits. A cell's
+// links are its static solids' (sorted first) and then its particles'. The static links go
+// first, one round per link on all lanes at once; at rest their equilibrium is w_q rho exactly,
+// and their loads go nowhere. Then the particles' links, one round each (lanes without that
+// link keep their value); a round whose lanes all belong to one particle computes that
+// particle's velocities and loads as vectors. Uncovered lanes get the fluid update (B = 0).
+// Only for functions compiled for a vector instruction set (see simd.hpp).
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +15,18 @@
 #include "simd.hpp"
 
 namespace porefrac::lbm {
+
+// The velocities v + w x (centre - x) of one particle at the lanes' cell centres, and r =
+// centre - x, as link_solid_velocity computes them lane by lane.
+template <int W>
+PF_INLINE void particle_velocity(const ParticleMotion& m, const Simd<double, W> centre[3],
+                                 Simd<double, W> r[3], Simd<double, W> vs[3]) {
+  using V = Simd<double, W>;
+  for (int a = 0; a < 3; ++a) r[a] = centre[a] - V(m.x[a]);
+  vs[0] = V(m.v[0]) + V(m.w[1]) * r[2] - V(m.w[2]) * r[1];
+  vs[1] = V(m.v[1]) + V(m.w[2]) * r[0] - V(m.w[0]) * r[2];
+  vs[2] = V(m.v[2]) + V(m.w[0]) * r[1] - V(m.w[1]) * r[0];
+}
 
 // Cells c0 .. c0 + W - 1, lattice coordinates (i0 + l, j, k); fi, delta, rho from their fluid
 // update; out gets their new populations and loads the covered links' loads.
@@ -22,44 +37,81 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
                           LinkLoad* loads, Simd<double, W>* out) {
   using V = Simd<double, W>;
   std::uint32_t first[W];
-  int n_links[W], rounds = 0;
+  int n_static[W], n_moving[W], static_rounds = 0, moving_rounds = 0;
   double gamma_sum[W], gamma_capped[W];
   for (int l = 0; l < W; ++l) {
     const std::int32_t s = cov.slot[c0 + l];
-    n_links[l] = s < 0 ? 0 : static_cast<int>(cov.begin[s + 1] - cov.begin[s]);
+    const int n = s < 0 ? 0 : static_cast<int>(cov.begin[s + 1] - cov.begin[s]);
     first[l] = s < 0 ? 0 : cov.begin[s];
     gamma_sum[l] = 0.0;
-    for (int n = 0; n < n_links[l]; ++n) gamma_sum[l] += cov.links[first[l] + n].gamma;
+    n_static[l] = 0;
+    for (int q = 0; q < n; ++q) {
+      const Link& link = cov.links[first[l] + q];
+      gamma_sum[l] += link.gamma;
+      n_static[l] += link.particle < 0;
+    }
+    n_moving[l] = n - n_static[l];
     gamma_capped[l] = std::min(1.0, gamma_sum[l]);
-    rounds = std::max(rounds, n_links[l]);
+    static_rounds = std::max(static_rounds, n_static[l]);
+    moving_rounds = std::max(moving_rounds, n_moving[l]);
   }
   // On all lanes at once (0 where a lane has no link, as B(0) = 0).
   const V b_total = psm_weight(V::load(gamma_capped), tau), share = V(1.0) - b_total;
   PF_UNROLL for (int q = 0; q < kQ; ++q) out[q] = fi[q] + share * delta[q];
-  double centre[W][3];
-  for (int l = 0; l < W; ++l) {
-    centre[l][0] = i0 + l + 0.5;
-    centre[l][1] = j + 0.5;
-    centre[l][2] = k + 0.5;
-  }
-  for (int n = 0; n < rounds; ++n) {
-    bool has[W];
-    double link_gamma[W], sum[W], vs[3][W];
+  // Lane l's weight of its link `at(l)` where has[l], else 0 (b = 0 where a lane has no link).
+  auto link_weight = [&](const bool(&has)[W], auto at) __attribute__((always_inline)) {
+    double link_gamma[W], sum[W];
     for (int l = 0; l < W; ++l) {
-      has[l] = n < n_links[l];
-      double v[3] = {0.0, 0.0, 0.0};
-      link_gamma[l] = 0.0;  // b = 0 where the lane has no n-th link
-      sum[l] = 1.0;
-      if (has[l]) {
-        const Link& link = cov.links[first[l] + n];
-        link_solid_velocity(link, p, centre[l], v);
-        link_gamma[l] = link.gamma;
-        sum[l] = gamma_sum[l];
-      }
-      for (int a = 0; a < 3; ++a) vs[a][l] = v[a];
+      link_gamma[l] = has[l] ? cov.links[at(l)].gamma : 0.0;
+      sum[l] = has[l] ? gamma_sum[l] : 1.0;
     }
-    const V bv = b_total * V::load(link_gamma) / V::load(sum);
-    const V u[3] = {V::load(vs[0]), V::load(vs[1]), V::load(vs[2])};
+    return b_total * V::load(link_gamma) / V::load(sum);
+  };
+  if (static_rounds > 0) {
+    V feq_s[kQ];  // equilibrium(q, rho, 0, 0) = w_q rho (1 + 0) exactly
+    PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = V(kW[q]) * rho;
+    for (int n = 0; n < static_rounds; ++n) {
+      bool has[W];
+      for (int l = 0; l < W; ++l) has[l] = n < n_static[l];
+      const V bv = link_weight(has, [&](int l) { return first[l] + n; });
+      PF_UNROLL for (int q = 0; q < kQ; ++q) {
+        const int o = kOpp[q];
+        out[q] = select(has, out[q] + bv * ((fi[o] - feq_s[o]) - (fi[q] - feq_s[q])), out[q]);
+      }
+    }
+  }
+  if (moving_rounds == 0) return;
+  V centre[3];
+  {
+    double cx[W];
+    for (int l = 0; l < W; ++l) cx[l] = i0 + l + 0.5;
+    centre[0] = V::load(cx);
+    centre[1] = V(j + 0.5);
+    centre[2] = V(k + 0.5);
+  }
+  for (int n = 0; n < moving_rounds; ++n) {
+    bool has[W];
+    std::int32_t who = -1;  // the round's particle, or -2 if its lanes have several
+    for (int l = 0; l < W; ++l) {
+      has[l] = n < n_moving[l];
+      if (!has[l]) continue;
+      const std::int32_t particle = cov.links[first[l] + n_static[l] + n].particle;
+      who = who == -1 || who == particle ? particle : -2;
+    }
+    auto at = [&](int l) { return first[l] + n_static[l] + n; };
+    const V bv = link_weight(has, at);
+    V u[3], r[3];
+    if (who >= 0) {
+      particle_velocity(p[who], centre, r, u);
+    } else {
+      double vs[3][W];
+      for (int l = 0; l < W; ++l) {
+        double v[3] = {0.0, 0.0, 0.0}, c[3] = {i0 + l + 0.5, j + 0.5, k + 0.5};
+        if (has[l]) link_solid_velocity(cov.links[at(l)], p, c, v);
+        for (int a = 0; a < 3; ++a) vs[a][l] = v[a];
+      }
+      for (int a = 0; a < 3; ++a) u[a] = V::load(vs[a]);
+    }
     const V uu = dot(u, u);
     V feq_s[kQ], mom[3] = {V(0.0), V(0.0), V(0.0)};
     PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, e_dot(q, u), uu);
@@ -69,15 +121,32 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
       out[q] = select(has, out[q] + omega_s, out[q]);
       for (int a = 0; a < 3; ++a) mom[a] += omega_s * V(kE[q][a]);
     }
+    if (who >= 0) {  // set_link_load on all lanes: force -mom, torque r x force
+      const V f[3] = {-mom[0], -mom[1], -mom[2]};
+      const V t[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2],
+                      r[0] * f[1] - r[1] * f[0]};
+      double fs[3][W], ts[3][W];
+      for (int a = 0; a < 3; ++a) {
+        f[a].store(fs[a]);
+        t[a].store(ts[a]);
+      }
+      for (int l = 0; l < W; ++l) {
+        if (!has[l]) continue;
+        LinkLoad& L = loads[at(l)];
+        for (int a = 0; a < 3; ++a) {
+          L.force[a] = fs[a][l];
+          L.torque[a] = ts[a][l];
+        }
+      }
+      continue;
+    }
     double m[3][W];
     for (int a = 0; a < 3; ++a) mom[a].store(m[a]);
     for (int l = 0; l < W; ++l) {
       if (!has[l]) continue;
-      const std::uint32_t at = first[l] + n;
-      const std::int32_t particle = cov.links[at].particle;
-      if (particle < 0) continue;  // a static solid's load goes nowhere
-      const double lane_mom[3] = {m[0][l], m[1][l], m[2][l]};
-      set_link_load(lane_mom, p[particle], centre[l], loads[at]);
+      const double lane_mom[3] = {m[0][l], m[1][l], m[2][l]},
+                   c[3] = {i0 + l + 0.5, j + 0.5, k + 0.5};
+      set_link_load(lane_mom, p[cov.links[at(l)].particle], c, loads[at(l)]);
     }
   }
 }

@@ -3,11 +3,12 @@
 // about 30 % partially saturated cells, at 1 and 2 threads, and the ratio of the bytes the
 // kernel must move to what a STREAM-like triad achieves; and the rate of a whole step, with
 // the boundary fill.
-//   usage: lbm_bench [nx ny nz] [steps]
+//   usage: lbm_bench [nx ny nz] [steps] [repeats] [case]
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -50,11 +51,13 @@ class Triad {
   std::vector<double> a_, b_, c_;
 };
 
+enum class Solids { kNone, kSpheres, kGrains };
+
 struct Case {
   std::string name;
   Collision collision;
   bool single;
-  bool solids;
+  Solids solids;
 };
 
 // A cubic array of fixed spheres that makes about 30 % of the cells partially saturated.
@@ -66,6 +69,34 @@ std::vector<ParticleMotion> sphere_array(int nx, int ny, int nz) {
       for (int i = spacing / 2; i < nx; i += spacing)
         p.push_back(ParticleMotion{{i + 0.0, j + 0.0, k + 0.0}, {0, 0, 0}, {0, 0, 0}, 6.4});
   return p;
+}
+
+// The hydrofracturing scene's mix (lbm_solver/flow_channels.hpp): square grains 10 cells wide
+// through the whole depth, on a 16-cell pitch, their edges mid-cell, and the 6-cell gaps between
+// them static flow channels of solid fraction 0.8. About 40 % of the cells are grain, 60 %
+// channel, and the cells on a grain's edge hold both.
+constexpr double kPitch = 16.0, kGrain = 10.0, kEdge = 6.3;
+
+std::vector<ParticleMotion> grains(int nx, int ny, int nz, const ConvexPolyhedron& core) {
+  std::vector<ParticleMotion> p;
+  for (double y = kEdge + kGrain / 2; y < ny; y += kPitch)
+    for (double x = kEdge + kGrain / 2; x < nx; x += kPitch) {
+      ParticleMotion m{{x, y, nz / 2.0}, {0, 0, 0}, {0, 0, 0}, 0.0};
+      m.core = &core;
+      p.push_back(m);
+    }
+  return p;
+}
+
+SignedDistance channels() {  // negative outside the grains' squares
+  return [](const double x[3]) {
+    double d = -1e300;
+    for (int a = 0; a < 2; ++a) {
+      const double u = x[a] - kEdge - kPitch * std::floor((x[a] - kEdge) / kPitch);
+      d = std::max(d, std::abs(u - kGrain / 2) - kGrain / 2);
+    }
+    return -d;
+  };
 }
 
 struct Result {
@@ -82,32 +113,40 @@ Result run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, T
   s.update.tau = 0.8;
   s.single_precision = c.single;
   for (auto& f : s.boundaries.faces) f = Periodic{};
+  if (c.solids == Solids::kGrains) s.static_solids.emplace_back(channels(), 0.8);
   auto m = make_model(s);
   const double cells = static_cast<double>(nx) * ny * nz;
-  if (c.solids) {
-    m->set_particles(sphere_array(nx, ny, nz));
-    out.covered = m->partially_saturated_cells() / cells;
-  }
+  const ConvexPolyhedron core = box_polyhedron(kGrain / 2, kGrain / 2, nz / 2.0);
+  const std::vector<ParticleMotion> p = c.solids == Solids::kSpheres ? sphere_array(nx, ny, nz)
+                                        : c.solids == Solids::kGrains
+                                            ? grains(nx, ny, nz, core)
+                                            : std::vector<ParticleMotion>{};
+  m->set_particles(p);
+  out.covered = m->partially_saturated_cells() / cells;
   std::vector<LinkLoad> loads;
-  const std::size_t n_particles = c.solids ? sphere_array(nx, ny, nz).size() : 0;
+  const std::size_t n_particles = p.size();
   for (int n = 0; n < 3; ++n) {  // warm-up: page in both grids
     m->apply_boundaries();
     m->advance(n_particles, loads);
   }
   double t_boundaries = 0.0, t_update = 0.0, best = 1e300;
+  double t_cover = 0.0;
   for (int n = 0; n < steps; ++n) {
     const auto t0 = Clock::now();
-    m->apply_boundaries();
+    if (c.solids == Solids::kGrains) m->set_particles(p);  // imprinted every step, as they move
     const auto t1 = Clock::now();
+    m->apply_boundaries();
+    const auto t2 = Clock::now();
     m->advance(n_particles, loads);
-    const double t = seconds_since(t1);
-    t_boundaries += std::chrono::duration<double>(t1 - t0).count();
+    const double t = seconds_since(t2);
+    t_cover += std::chrono::duration<double>(t1 - t0).count();
+    t_boundaries += std::chrono::duration<double>(t2 - t1).count();
     t_update += t;
     best = std::min(best, t);
   }
   out.mlups = cells / best / 1e6;
   out.mean = cells * steps / t_update / 1e6;
-  out.step = cells * steps / (t_update + t_boundaries) / 1e6;
+  out.step = cells * steps / (t_update + t_boundaries + t_cover) / 1e6;
   // Two-grid pull: read 15 values, write 15; the fluid rows store non-temporally, so the
   // target is not read first (the PSM rows still read it: their traffic is undercounted).
   out.gbs = out.mlups * 1e6 * (c.single ? 4.0 : 8.0) * 15.0 * 2.0 / 1e9;
@@ -140,15 +179,19 @@ int main(int argc, char** argv) {
   }
   if (argc >= 5) steps = std::atoi(argv[4]);
   if (argc >= 6) repeats = std::atoi(argv[5]);
+  const std::string only = argc >= 7 ? argv[6] : "";  // run the cases whose name has this
   if (nx < 1 || ny < 1 || nz < 1 || steps < 1 || repeats < 1) {
-    std::fprintf(stderr, "usage: lbm_bench [nx ny nz] [steps] [repeats]  (all positive)\n");
+    std::fprintf(stderr,
+                 "usage: lbm_bench [nx ny nz] [steps] [repeats] [case]  (numbers positive; case: "
+                 "run only the cases whose name contains it)\n");
     return 2;
   }
-  const std::vector<Case> cases = {{"bgk double", Bgk{}, false, false},
-                                   {"trt double", Trt{}, false, false},
-                                   {"bgk single", Bgk{}, true, false},
-                                   {"bgk double, 30% psm", Bgk{}, false, true},
-                                   {"trt double, 30% psm", Trt{}, false, true}};
+  const std::vector<Case> cases = {{"bgk double", Bgk{}, false, Solids::kNone},
+                                   {"trt double", Trt{}, false, Solids::kNone},
+                                   {"bgk single", Bgk{}, true, Solids::kNone},
+                                   {"bgk double, 30% psm", Bgk{}, false, Solids::kSpheres},
+                                   {"trt double, 30% psm", Trt{}, false, Solids::kSpheres},
+                                   {"bgk double, grains", Bgk{}, false, Solids::kGrains}};
   std::printf(
       "lattice %d x %d x %d, %d steps, %d repetitions, D3Q15; kernel traffic counted as 240 "
       "B/update (double) or 120 B (single): two grids, pull, non-temporal stores\n"
@@ -162,13 +205,18 @@ int main(int argc, char** argv) {
   for (int threads : {1, 2}) {
     Triad triad(threads);
     std::vector<std::vector<Result>> results(cases.size());
+    auto chosen = [&](std::size_t c) { return cases[c].name.find(only) != std::string::npos; };
     for (int rep = 0; rep < repeats; ++rep)  // interleaved, so that drift spreads over all cases
       for (std::size_t c = 0; c < cases.size(); ++c)
-        results[c].push_back(run_case(cases[c], nx, ny, nz, steps, threads, triad));
-    for (std::size_t c = 0; c < cases.size(); ++c) print(cases[c], threads, results[c]);
-    std::printf(
-        "  BGK double with partially saturated cells: %.2f x the pure-fluid rate (medians)\n",
-        median_mlups(results[3]) / median_mlups(results[0]));
+        if (chosen(c)) results[c].push_back(run_case(cases[c], nx, ny, nz, steps, threads, triad));
+    for (std::size_t c = 0; c < cases.size(); ++c)
+      if (chosen(c)) print(cases[c], threads, results[c]);
+    if (chosen(0) && chosen(3) && chosen(5))
+      std::printf(
+          "  BGK double with partially saturated cells: %.2f x the pure-fluid rate (medians); "
+          "grains and channels: %.2f x\n",
+          median_mlups(results[3]) / median_mlups(results[0]),
+          median_mlups(results[5]) / median_mlups(results[0]));
   }
   return 0;
 }

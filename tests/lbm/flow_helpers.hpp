@@ -33,20 +33,6 @@ inline ModelSetup driven_channel(int nx, int ny, int nz, double tau, Collision c
   return s;
 }
 
-// An axis-aligned box core centred on the body origin, faces counter-clockwise seen from outside.
-inline ConvexPolyhedron box_core(double hx, double hy, double hz) {
-  return ConvexPolyhedron(
-      {{-hx, -hy, -hz},
-       {hx, -hy, -hz},
-       {hx, hy, -hz},
-       {-hx, hy, -hz},
-       {-hx, -hy, hz},
-       {hx, -hy, hz},
-       {hx, hy, hz},
-       {-hx, hy, hz}},
-      {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}});
-}
-
 inline FieldWindow whole(const ModelSetup& s) {
   FieldWindow w;
   w.hi = s.cells;

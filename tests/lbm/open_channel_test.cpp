@@ -37,7 +37,7 @@ ChannelFlow channel_flow(Collision c, double tau, double y0, double w, int depth
   ModelSetup s = driven_channel(nx, ny, nz, tau, c, umax, w);
   s.sampling_depth = depth;
   const double big = 20.0;  // half extent of the grains, far beyond the lattice
-  const ConvexPolyhedron core = box_core(big, big, big);
+  const ConvexPolyhedron core = box_polyhedron(big, big, big);
   std::vector<ParticleMotion> grains{
       ParticleMotion{
           {nx / 2.0, y0 - big, nz / 2.0}, {0, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core},
@@ -162,7 +162,7 @@ TEST(OpenChannel, WeightedCellVelocitySumIsThePopulationFluxAcrossAPlane) {
   BoundarySetup b;
   for (auto& face : b.faces) face = Periodic{};
   const Boundaries faces(g, b);
-  const ConvexPolyhedron core = box_core(20, 20, 20);
+  const ConvexPolyhedron core = box_polyhedron(20, 20, 20);
   const std::vector<ParticleMotion> grains{
       ParticleMotion{{1, y0 - 20, 0.5}, {0, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core},
       ParticleMotion{{1, y0 + w + 20, 0.5}, {0, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core}};

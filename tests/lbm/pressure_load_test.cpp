@@ -19,7 +19,7 @@ TEST(PressureLoad, GrainSealingAChannelCarriesThePressureDifference) {
   const int nx = 24, ny = 8, nz = 2;
   // A box core of x-thickness 6.6 cells reaching beyond the channel in y and z.
   const double hx = 3.3, hy = 20.0, hz = 20.0;
-  const ConvexPolyhedron core = box_core(hx, hy, hz);
+  const ConvexPolyhedron core = box_polyhedron(hx, hy, hz);
   ASSERT_GE(core.prism_base(), 0);
   for (double tau : {0.55, 0.8}) {
     ModelSetup s = lattice_setup(nx, ny, nz, tau);
@@ -46,4 +46,47 @@ TEST(PressureLoad, GrainSealingAChannelCarriesThePressureDifference) {
     EXPECT_NEAR(loads[0].force[0] / expected, 1.0, 1e-9) << "tau " << tau;
     EXPECT_LT(std::abs(loads[0].force[1]), 1e-6 * expected);
   }
+}
+
+// A grain spanning a pseudo-2D slab (the hydrofracturing scenes' grains fill the lattice's
+// thickness) moves 0.02 cells through fluid at rest and stops. Nothing should then hold it:
+// after the fluid settles its load is a small viscous remainder. With no-slip walls as the
+// slab's faces it is not: each covered cell next to a wall bounces its populations off a wall
+// at rest, so the velocity term of the solid collision, 6 w_q rho e_q.v_s per step, piles up
+// with every step the grain moves and pulls it back like a spring of (2/3) rho per cell
+// (lattice units; about 10^4 N/m per cell at the seed's scale, stiffer than the bonds). The
+// scenes therefore make the slab's faces periodic; this pins both behaviours.
+TEST(PressureLoad, GrainSpanningASlabIsPinnedByWallsButNotByPeriodicFaces) {
+  const int nx = 32, ny = 24, nz = 4;
+  const ConvexPolyhedron core = box_polyhedron(5.15, 4.3, nz / 2.0);
+  const double v = 1e-3;
+  const int moving = 20, settling = 60;
+  double load[2] = {0.0, 0.0};
+  for (int walls = 0; walls < 2; ++walls) {
+    ModelSetup s = lattice_setup(nx, ny, nz, 0.8);
+    periodic(s, 0);
+    periodic(s, 1);
+    if (!walls) periodic(s, 2);
+    auto m = make_model(s);
+    ParticleMotion p{{15.7, 12.2, nz / 2.0}, {v, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core};
+    std::vector<LinkLoad> first, second, mean;
+    for (int step = 0; step < moving + settling; ++step) {
+      if (step == moving) p.v[0] = 0.0;
+      m->set_particles({p});
+      m->apply_boundaries();
+      first.swap(second);
+      m->advance(1, second);
+      p.x[0] += p.v[0];
+    }
+    average_loads(first, second, mean);
+    load[walls] = mean[0].force[0];
+  }
+  // The spring's pull: (2/3) rho d in each covered cell of the two wall layers.
+  const double covered = 2.0 * (2 * 5.15) * (2 * 4.3), pull = 2.0 / 3.0 * covered * moving * v;
+  std::printf(
+      "after moving %.3f cells: load %.3g with periodic faces, %.3g with walls "
+      "(spring estimate -%.3g)\n",
+      moving * v, load[0], load[1], pull);
+  EXPECT_LT(std::abs(load[0]), 0.05 * pull);
+  EXPECT_LT(load[1], -0.5 * pull);
 }
