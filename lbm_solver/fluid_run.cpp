@@ -150,6 +150,15 @@ void save_state(const process::ProcessOptions& options, std::int64_t n, const Fl
   w.commit();
 }
 
+void warn_held_by_walls(const FluidModel& model) {
+  if (const std::size_t held = model.cells_held_by_walls(); held > 0)
+    std::cout << "fluid: warning: particles fill " << held
+              << " cells next to no-slip wall faces; a particle moving there is held by the "
+                 "wall as by a spring (periodic faces across a pseudo-2D slab avoid it; "
+                 "launch/scenes/README.md, [fluid.boundaries])"
+              << std::endl;
+}
+
 // Continues from a checkpoint (the channels of the bonds set already): returns its step.
 std::int64_t load_state(const process::ProcessOptions& options, FluidModel& model,
                         FieldWriter& writer, ProbeWriter& probes, std::size_t n_particles,
@@ -208,6 +217,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
   if (!fluid.solids.empty()) effects.push_back("static_solids");
   if (coupled) effects.push_back("psm_particles");
   if (channels) effects.push_back("flow_channels");
+  if (channels && fluid.channel_drag_to_grains) effects.push_back("channel_drag_to_grains");
   if (coupled && fluid.interior_fluid_correction) effects.push_back("interior_fluid_correction");
   session.hello("porefrac_lbm", effects);
 
@@ -217,6 +227,14 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
         session.await<porefrac::bonds_t>(transport::channel::kBonds, transport::channel::kOnce),
         fluid.channel_gamma);
     print_channels(fluid, model->channel_solid() / fluid.channel_gamma);
+    if (fluid.channel_drag_to_grains) {
+      try {
+        model->set_channel_drag(particles.ids());
+      } catch (const std::runtime_error& e) {
+        throw process::RunAborted(e.what());
+      }
+      std::cout << "fluid: the drag on the channels' virtual solid loads the bonded grains\n";
+    }
   }
   std::cout << "fluid: " << model->boundary_links() << " boundary links\n";
   try {  // an output that cannot be written is reported to the coupler
@@ -256,6 +274,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
           opened_bonds.insert(opened_bonds.end(), kin.broken.begin(), kin.broken.end());
         }
         model->set_particles(particles.motion());
+        if (n == first) warn_held_by_walls(*model);
       }
       if (n == 0 || due(n, fluid.output_every))
         writer.write(n, cmd.time, model->fields(output_window(fluid)));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace porefrac::lbm {
 namespace {
@@ -24,6 +26,11 @@ class Model final : public FluidModel {
     channels_ = flow_channels(grid_, bonds, s_.units, gamma);
     merge_static();
   }
+  void set_channel_drag(const std::vector<int>& ids) override {
+    particle_ids_ = ids;
+    channel_drag_ = true;
+    index_grains();
+  }
   double channel_solid() const override {
     double sum = 0.0;
     for (const Channel& c : channels_)
@@ -43,6 +50,9 @@ class Model final : public FluidModel {
   StepResult advance(std::size_t n, std::vector<LinkLoad>& per_particle) override {
     const StepResult r = collide_stream(grid_, s_.update, cov_, particles_, link_loads_);
     sum_loads(cov_, link_loads_, n, per_particle);
+    if (channel_drag_)
+      add_channel_drag(grid_, cov_, channels_, grain_index_, particles_, s_.update.tau,
+                       per_particle);
     return r;
   }
   FluidFields fields(const FieldWindow& w) const override {
@@ -76,6 +86,27 @@ class Model final : public FluidModel {
   std::string locate_blowup() const override { return lbm::locate_blowup(grid_, s_.units.dx); }
   std::size_t boundary_links() const override { return boundaries_.links(); }
   std::size_t partially_saturated_cells() const override { return cov_.slot_cells.size(); }
+  std::size_t cells_held_by_walls() const override {
+    const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+    std::size_t held = 0;
+    for (std::size_t s = 0; s < cov_.slot_cells.size(); ++s) {
+      double gamma = 0.0;
+      bool particle = false;
+      for (std::uint32_t l = cov_.begin[s]; l < cov_.begin[s + 1]; ++l) {
+        gamma += cov_.links[l].gamma;
+        particle = particle || cov_.links[l].particle >= 0;
+      }
+      if (!particle || gamma < 1.0) continue;
+      const auto ijk = grid_.coords(cov_.slot_cells[s]);
+      bool at_wall = false;
+      for (int a = 0; a < 3; ++a)
+        at_wall =
+            at_wall || (ijk[a] == 0 && std::holds_alternative<Wall>(s_.boundaries.faces[2 * a])) ||
+            (ijk[a] == n[a] - 1 && std::holds_alternative<Wall>(s_.boundaries.faces[2 * a + 1]));
+      held += at_wall;
+    }
+    return held;
+  }
   void interior_fluid(std::vector<InteriorFluid>& out) const override {
     out.assign(particles_.size(), InteriorFluid{});
     for (const Link& l : cov_.links) {
@@ -114,6 +145,22 @@ class Model final : public FluidModel {
       fixed_links_.insert(fixed_links_.end(), c.links.begin(), c.links.end());
     sort_static_links(fixed_links_);
     cover(grid_, fixed_links_, particles_, s_.sampling_depth, cov_);
+    if (channel_drag_) index_grains();
+  }
+  void index_grains() {
+    grain_index_.clear();
+    for (const Channel& c : channels_) {
+      std::array<int, 2> at{};
+      for (int side = 0; side < 2; ++side) {
+        const auto it = std::find(particle_ids_.begin(), particle_ids_.end(), c.grains[side]);
+        if (it == particle_ids_.end())
+          throw std::runtime_error("fluid: the channel of bond " + std::to_string(c.bond) +
+                                   " joins particle " + std::to_string(c.grains[side]) +
+                                   ", which SHAPES does not list");
+        at[side] = static_cast<int>(it - particle_ids_.begin());
+      }
+      grain_index_.push_back(at);
+    }
   }
 
   ModelSetup s_;
@@ -122,6 +169,9 @@ class Model final : public FluidModel {
   std::vector<Link> static_links_;
   std::vector<Channel> channels_;
   std::vector<Link> fixed_links_;  // static_links_ plus the closed channels
+  bool channel_drag_ = false;
+  std::vector<int> particle_ids_;                // for channel_drag_
+  std::vector<std::array<int, 2>> grain_index_;  // per channel, its grains' indices
   std::vector<ParticleMotion> particles_;
   Coverage cov_;
   std::vector<LinkLoad> link_loads_;

@@ -26,6 +26,10 @@ class FluidModel {
   virtual void set_particles(const std::vector<ParticleMotion>& p) = 0;
   // Flow channels of the bonds (seed section 3.1.1), partly solid while their bond holds.
   virtual void set_channels(const porefrac::bonds_t& bonds, double gamma) = 0;
+  // From now on the drag on the closed channels' virtual solid goes to the grains their bonds
+  // join (half each); ids: the particles' ids in the order of set_particles. Throws
+  // std::runtime_error when a channel's grain is not among them.
+  virtual void set_channel_drag(const std::vector<int>& ids) = 0;
   // Sum over the closed channels' cells of their solid fraction (cells).
   virtual double channel_solid() const = 0;
   // Opens the channels of these bonds (broken during the last step); returns how many opened.
@@ -42,6 +46,9 @@ class FluidModel {
   virtual std::string locate_blowup() const = 0;
   virtual std::size_t boundary_links() const = 0;
   virtual std::size_t partially_saturated_cells() const = 0;
+  // Cells of the last imprint wholly covered by particles and next to a no-slip wall face: a
+  // moving particle there is held by the wall (launch/scenes/README.md, [fluid.boundaries]).
+  virtual std::size_t cells_held_by_walls() const = 0;
   // The fluid inside each particle's imprint of the last set_particles (lattice units): its mass
   // (sum of the cells' solid fractions) and inertia tensor about the particle's centre.
   virtual void interior_fluid(std::vector<InteriorFluid>& out) const = 0;

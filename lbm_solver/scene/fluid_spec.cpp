@@ -130,6 +130,7 @@ void read_lattice(const TableReader& t, const scene::RunSpec& run, const scene::
   f.channel_gamma = t.number("channel_gamma", 0.0);
   if (f.channel_gamma < 0.0 || f.channel_gamma > 1.0) t.fail("channel_gamma", "must be in [0, 1]");
   f.open_broken_channels = t.boolean("open_broken_channels", f.open_broken_channels);
+  f.channel_drag_to_grains = t.boolean("channel_drag_to_grains", f.channel_drag_to_grains);
   f.max_density_variation = t.number("max_density_variation", f.max_density_variation);
   if (!(f.max_density_variation > 0.0 && f.max_density_variation <= 0.2))
     t.fail("max_density_variation", "must be in (0, 0.2]");

@@ -52,6 +52,7 @@ struct FluidSpec {
   double channel_gamma = 0.0;           // solid fraction of intact bonds' flow channels (0: none)
   double channel_permeability = 0.0;    // m^2; when given, channel_gamma is derived from it
   bool open_broken_channels = true;     // fracture-dependent conductivity (seed fig. 7a)
+  bool channel_drag_to_grains = false;  // the channels' virtual solid loads the bonded grains
   double max_density_variation = 0.05;  // bound on dRho/rho from the pressure conditions
   // The rest: [fluid] itself.
   Vec3 body_force{};                // acceleration of the fluid, m/s^2 (pressure gradient / rho)

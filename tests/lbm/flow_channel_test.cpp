@@ -61,3 +61,61 @@ TEST(FlowChannels, ChannelIsPartlySolidUntilItsBondBreaks) {
   EXPECT_EQ(m->open_channels({7}), 1u);
   EXPECT_EQ(m->partially_saturated_cells(), 0u);
 }
+
+namespace {
+// Total momentum sum_q f_q e_q of the grid's interior cells.
+void momentum(const Grid<double>& g, double out[3]) {
+  out[0] = out[1] = out[2] = 0.0;
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        for (int q = 0; q < kQ; ++q)
+          for (int a = 0; a < 3; ++a) out[a] += g.at(q, g.index(i, j, k)) * kE[q][a];
+}
+}  // namespace
+
+// fluid.lattice.channel_drag_to_grains: what the fluid loses to a channel's virtual solid goes
+// to the bond's two grains, half each. In a periodic box without body force an update changes
+// the fluid's momentum by exactly minus the loads on the solids, so with the channel's drag
+// handed to the grains their loads must balance the fluid's change to round-off; without it the
+// channel's share is missing.
+TEST(FlowChannels, ChannelDragOnTheGrainsBalancesTheFluidsMomentum) {
+  Grid<double> g(16, 12, 6);
+  for (int q = 0; q < kQ; ++q)
+    for (std::size_t cell = 0; cell < g.cells; ++cell)
+      g.at(q, cell) *= 1.0 + 0.02 * std::sin(0.41 * cell + 1.3 * q);
+  BoundarySetup s;
+  for (auto& f : s.faces) f = Periodic{};
+  const Boundaries b(g, s);
+  Channel channel{7, {10, 20}, {}};  // a slab between the grains, gamma 0.6
+  add_static_solid(
+      g, [](const double x[3]) { return std::abs(x[1] - 6.0) - 1.3; }, 0.6, 2, channel.links);
+  sort_static_links(channel.links);
+  const std::vector<ParticleMotion> p = {
+      ParticleMotion{{5.2, 2.9, 3.1}, {0.01, -0.003, 0.002}, {0.0, 0.0, 0.004}, 3.2},
+      ParticleMotion{{11.4, 9.3, 2.8}, {-0.004, 0.006, 0.0}, {0.002, 0.0, 0.0}, 3.0}};
+  Coverage cov;
+  cover(g, channel.links, p, 2, cov);
+  UpdateOptions o;
+  o.tau = 0.6;
+  b.apply(g);
+  double before[3], after[3];
+  momentum(g, before);
+  std::vector<LinkLoad> links, grains, with_channel;
+  ASSERT_TRUE(collide_stream(g, o, cov, p, links).healthy);
+  momentum(g, after);
+  sum_loads(cov, links, p.size(), grains);
+  with_channel = grains;
+  add_channel_drag(g, cov, {channel}, {{0, 1}}, p, o.tau, with_channel);
+  double missing = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double change = after[a] - before[a];
+    const double balanced = with_channel[0].force[a] + with_channel[1].force[a];
+    EXPECT_NEAR(change, -balanced, 1e-13) << a;
+    missing = std::max(missing, std::abs(change + grains[0].force[a] + grains[1].force[a]));
+    const double share0 = with_channel[0].force[a] - grains[0].force[a];
+    const double share1 = with_channel[1].force[a] - grains[1].force[a];
+    EXPECT_NEAR(share0, share1, 1e-15) << a;
+  }
+  EXPECT_GT(missing, 1e-5);  // the channel does take momentum: the test can tell
+}

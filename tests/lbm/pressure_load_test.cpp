@@ -80,6 +80,9 @@ TEST(PressureLoad, GrainSpanningASlabIsPinnedByWallsButNotByPeriodicFaces) {
     }
     average_loads(first, second, mean);
     load[walls] = mean[0].force[0];
+    // The fluid log's warning counts the covered cells next to the walls: both layers' cells
+    // that the core, x in [10.57, 20.87] and y in [7.9, 16.5] at the end, covers wholly.
+    EXPECT_EQ(m->cells_held_by_walls(), walls ? 2u * 9u * 8u : 0u);
   }
   // The spring's pull: (2/3) rho d in each covered cell of the two wall layers.
   const double covered = 2.0 * (2 * 5.15) * (2 * 4.3), pull = 2.0 / 3.0 * covered * moving * v;
