@@ -1,5 +1,8 @@
 #include "boundary.hpp"
 
+#include <tuple>
+#include <type_traits>
+
 namespace porefrac::lbm {
 namespace {
 
@@ -73,6 +76,9 @@ void Boundaries::apply(Grid<T>& g, double ramp) const {
     }
   });
 }
+
+static_assert(std::is_same_v<std::tuple_element_t<0, Conditions>, Wall>,
+              "wall_links() reads links_[0]");
 
 std::size_t Boundaries::links() const {
   std::size_t n = 0;

@@ -35,6 +35,8 @@ class Boundaries {
   template <class T>
   void apply(Grid<T>& g, double ramp = 1.0) const;
   std::size_t links() const;
+  // The no-slip walls' links (their ghost populations are the cell's own, bounced).
+  const std::vector<GhostLink>& wall_links() const { return links_[0]; }
 
  private:
   // The links of each condition, in registry order.

@@ -150,15 +150,6 @@ void save_state(const process::ProcessOptions& options, std::int64_t n, const Fl
   w.commit();
 }
 
-void warn_held_by_walls(const FluidModel& model) {
-  if (const std::size_t held = model.cells_held_by_walls(); held > 0)
-    std::cout << "fluid: warning: particles fill " << held
-              << " cells next to no-slip wall faces; a particle moving there is held by the "
-                 "wall as by a spring (periodic faces across a pseudo-2D slab avoid it; "
-                 "launch/scenes/README.md, [fluid.boundaries])"
-              << std::endl;
-}
-
 // Continues from a checkpoint (the channels of the bonds set already): returns its step.
 std::int64_t load_state(const process::ProcessOptions& options, FluidModel& model,
                         FieldWriter& writer, ProbeWriter& probes, std::size_t n_particles,
@@ -274,7 +265,6 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
           opened_bonds.insert(opened_bonds.end(), kin.broken.begin(), kin.broken.end());
         }
         model->set_particles(particles.motion());
-        if (n == first) warn_held_by_walls(*model);
       }
       if (n == 0 || due(n, fluid.output_every))
         writer.write(n, cmd.time, model->fields(output_window(fluid)));

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "psm_cell.hpp"
+
 namespace porefrac::lbm {
 namespace {
 
@@ -48,6 +50,7 @@ class Model final : public FluidModel {
   void apply_boundaries() override { boundaries_.apply(grid_, ramp_); }
   void set_pressure_ramp(double fraction) override { ramp_ = fraction; }
   StepResult advance(std::size_t n, std::vector<LinkLoad>& per_particle) override {
+    if (!particles_.empty()) move_walls_with_solids();
     const StepResult r = collide_stream(grid_, s_.update, cov_, particles_, link_loads_);
     sum_loads(cov_, link_loads_, n, per_particle);
     if (channel_drag_)
@@ -86,27 +89,6 @@ class Model final : public FluidModel {
   std::string locate_blowup() const override { return lbm::locate_blowup(grid_, s_.units.dx); }
   std::size_t boundary_links() const override { return boundaries_.links(); }
   std::size_t partially_saturated_cells() const override { return cov_.slot_cells.size(); }
-  std::size_t cells_held_by_walls() const override {
-    const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
-    std::size_t held = 0;
-    for (std::size_t s = 0; s < cov_.slot_cells.size(); ++s) {
-      double gamma = 0.0;
-      bool particle = false;
-      for (std::uint32_t l = cov_.begin[s]; l < cov_.begin[s + 1]; ++l) {
-        gamma += cov_.links[l].gamma;
-        particle = particle || cov_.links[l].particle >= 0;
-      }
-      if (!particle || gamma < 1.0) continue;
-      const auto ijk = grid_.coords(cov_.slot_cells[s]);
-      bool at_wall = false;
-      for (int a = 0; a < 3; ++a)
-        at_wall =
-            at_wall || (ijk[a] == 0 && std::holds_alternative<Wall>(s_.boundaries.faces[2 * a])) ||
-            (ijk[a] == n[a] - 1 && std::holds_alternative<Wall>(s_.boundaries.faces[2 * a + 1]));
-      held += at_wall;
-    }
-    return held;
-  }
   void interior_fluid(std::vector<InteriorFluid>& out) const override {
     out.assign(particles_.size(), InteriorFluid{});
     for (const Link& l : cov_.links) {
@@ -146,6 +128,42 @@ class Model final : public FluidModel {
     sort_static_links(fixed_links_);
     cover(grid_, fixed_links_, particles_, s_.sampling_depth, cov_);
     if (channel_drag_) index_grains();
+  }
+  // A wall link of a covered cell bounces as a wall that slides with the cell's solids (their
+  // B-weighted velocity, less its component across the wall). The solid collision adds
+  // -6 w_q rho e_q.v_s to the population that leaves the cell into the wall; a wall at rest
+  // sends it back unchanged, so the term piled up while the solid slid and held it like a
+  // spring of (2/3) rho per cell. Across the wall the term stays: a wall cannot move with a
+  // solid that approaches it, and one that did drew the solid in, faster and faster.
+  void move_walls_with_solids() {
+    const double tau = s_.update.tau;
+    for (const GhostLink& l : boundaries_.wall_links()) {
+      const std::int32_t s = cov_.slot[l.cell];
+      if (s < 0) continue;
+      double gamma_sum = 0.0;
+      for (std::uint32_t k = cov_.begin[s]; k < cov_.begin[s + 1]; ++k)
+        gamma_sum += cov_.links[k].gamma;
+      const double b_total = psm_weight(std::min(1.0, gamma_sum), tau);
+      const auto ijk = grid_.coords(l.cell);
+      const double centre[3] = {ijk[0] + 0.5, ijk[1] + 0.5, ijk[2] + 0.5};
+      double u[3] = {0.0, 0.0, 0.0};
+      for (std::uint32_t k = cov_.begin[s]; k < cov_.begin[s + 1]; ++k) {
+        if (cov_.links[k].particle < 0) continue;
+        double v[3];
+        link_solid_velocity(cov_.links[k], particles_, centre, v);
+        const double b = b_total * cov_.links[k].gamma / gamma_sum;
+        for (int a = 0; a < 3; ++a) u[a] += b * v[a];
+      }
+      const auto ghost = grid_.coords(l.dst % grid_.cells);
+      const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+      for (int a = 0; a < 3; ++a)
+        if (ghost[a] < 0 || ghost[a] >= n[a]) u[a] = 0.0;  // the axes the link crosses
+      const double eu = kE[l.q][0] * u[0] + kE[l.q][1] * u[1] + kE[l.q][2] * u[2];
+      if (eu == 0.0) continue;
+      double rho = 0.0;
+      for (int q = 0; q < kQ; ++q) rho += grid_.f[q * grid_.cells + l.cell];
+      grid_.f[l.dst] += static_cast<T>(6.0 * kW[l.q] * rho * eu);
+    }
   }
   void index_grains() {
     grain_index_.clear();

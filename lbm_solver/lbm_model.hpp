@@ -46,9 +46,6 @@ class FluidModel {
   virtual std::string locate_blowup() const = 0;
   virtual std::size_t boundary_links() const = 0;
   virtual std::size_t partially_saturated_cells() const = 0;
-  // Cells of the last imprint wholly covered by particles and next to a no-slip wall face: a
-  // moving particle there is held by the wall (launch/scenes/README.md, [fluid.boundaries]).
-  virtual std::size_t cells_held_by_walls() const = 0;
   // The fluid inside each particle's imprint of the last set_particles (lattice units): its mass
   // (sum of the cells' solid fractions) and inertia tensor about the particle's centre.
   virtual void interior_fluid(std::vector<InteriorFluid>& out) const = 0;

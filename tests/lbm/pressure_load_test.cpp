@@ -50,13 +50,13 @@ TEST(PressureLoad, GrainSealingAChannelCarriesThePressureDifference) {
 
 // A grain spanning a pseudo-2D slab (the hydrofracturing scenes' grains fill the lattice's
 // thickness) moves 0.02 cells through fluid at rest and stops. Nothing should then hold it:
-// after the fluid settles its load is a small viscous remainder. With no-slip walls as the
-// slab's faces it is not: each covered cell next to a wall bounces its populations off a wall
-// at rest, so the velocity term of the solid collision, 6 w_q rho e_q.v_s per step, piles up
-// with every step the grain moves and pulls it back like a spring of (2/3) rho per cell
-// (lattice units; about 10^4 N/m per cell at the seed's scale, stiffer than the bonds). The
-// scenes therefore make the slab's faces periodic; this pins both behaviours.
-TEST(PressureLoad, GrainSpanningASlabIsPinnedByWallsButNotByPeriodicFaces) {
+// after the fluid settles its load is a small viscous remainder, with periodic faces across the
+// slab and with no-slip walls there. A wall once held it: each covered cell next to a wall
+// bounced its populations off a wall at rest, so the velocity term of the solid collision,
+// 6 w_q rho e_q.v_s per step, piled up with every step the grain moved and pulled it back
+// like a spring of (2/3) rho per cell (lattice units; about 10^4 N/m per cell at the seed's
+// scale, stiffer than the bonds). Walls now move with the solids that cover their cells.
+TEST(PressureLoad, GrainSpanningASlabIsNotHeldByItsFaces) {
   const int nx = 32, ny = 24, nz = 4;
   const ConvexPolyhedron core = box_polyhedron(5.15, 4.3, nz / 2.0);
   const double v = 1e-3;
@@ -80,16 +80,40 @@ TEST(PressureLoad, GrainSpanningASlabIsPinnedByWallsButNotByPeriodicFaces) {
     }
     average_loads(first, second, mean);
     load[walls] = mean[0].force[0];
-    // The fluid log's warning counts the covered cells next to the walls: both layers' cells
-    // that the core, x in [10.57, 20.87] and y in [7.9, 16.5] at the end, covers wholly.
-    EXPECT_EQ(m->cells_held_by_walls(), walls ? 2u * 9u * 8u : 0u);
   }
-  // The spring's pull: (2/3) rho d in each covered cell of the two wall layers.
+  // What the spring pulled: (2/3) rho d in each covered cell of the two wall layers (measured
+  // -1.92 against this -2.36 before the walls moved with the solids).
   const double covered = 2.0 * (2 * 5.15) * (2 * 4.3), pull = 2.0 / 3.0 * covered * moving * v;
   std::printf(
       "after moving %.3f cells: load %.3g with periodic faces, %.3g with walls "
       "(spring estimate -%.3g)\n",
       moving * v, load[0], load[1], pull);
   EXPECT_LT(std::abs(load[0]), 0.05 * pull);
-  EXPECT_LT(load[1], -0.5 * pull);
+  EXPECT_LT(std::abs(load[1]), 0.05 * pull);
+}
+
+// The walls slide with a solid that covers their cells, but do not follow it across: a wall
+// that moved with a grain approaching it drew the grain in, faster each step (a free grain at
+// the seed's outlet corner reached 4.6 m/s into its wall). A box core touching the y_low wall
+// and pressed 0.02 cells towards it must be pushed back, not drawn in.
+TEST(PressureLoad, GrainMovingIntoAWallIsPushedBack) {
+  const int nx = 32, ny = 24, nz = 4;
+  const ConvexPolyhedron core = box_polyhedron(5.15, 4.3, nz / 2.0);
+  ModelSetup s = lattice_setup(nx, ny, nz, 0.8);
+  periodic(s, 0);
+  periodic(s, 2);
+  auto m = make_model(s);
+  const double v = -1e-3;
+  ParticleMotion p{{15.7, 4.3, nz / 2.0}, {0, v, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core};
+  std::vector<LinkLoad> first, second, mean;
+  for (int step = 0; step < 20; ++step) {
+    m->set_particles({p});
+    m->apply_boundaries();
+    first.swap(second);
+    m->advance(1, second);
+    p.x[1] += p.v[1];
+  }
+  average_loads(first, second, mean);
+  std::printf("pressed %.3f cells into the wall: load %.3g across it\n", -20 * v, mean[0].force[1]);
+  EXPECT_GT(mean[0].force[1], 0.0);
 }
