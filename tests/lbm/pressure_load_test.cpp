@@ -48,6 +48,24 @@ TEST(PressureLoad, GrainSealingAChannelCarriesThePressureDifference) {
   }
 }
 
+namespace {
+// Moves the particle at its velocity for `moving` steps, then holds it for `settling` more;
+// returns its load, the mean of the last two steps.
+LinkLoad move_and_stop(FluidModel& m, ParticleMotion p, int moving, int settling) {
+  std::vector<LinkLoad> first, second, mean;
+  for (int step = 0; step < moving + settling; ++step) {
+    if (step == moving) p.v[0] = p.v[1] = p.v[2] = 0.0;
+    m.set_particles({p});
+    m.apply_boundaries();
+    first.swap(second);
+    m.advance(1, second);
+    for (int a = 0; a < 3; ++a) p.x[a] += p.v[a];
+  }
+  average_loads(first, second, mean);
+  return mean[0];
+}
+}  // namespace
+
 // A grain spanning a pseudo-2D slab (the hydrofracturing scenes' grains fill the lattice's
 // thickness) moves 0.02 cells through fluid at rest and stops. Nothing should then hold it:
 // after the fluid settles its load is a small viscous remainder, with periodic faces across the
@@ -68,18 +86,8 @@ TEST(PressureLoad, GrainSpanningASlabIsNotHeldByItsFaces) {
     periodic(s, 1);
     if (!walls) periodic(s, 2);
     auto m = make_model(s);
-    ParticleMotion p{{15.7, 12.2, nz / 2.0}, {v, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core};
-    std::vector<LinkLoad> first, second, mean;
-    for (int step = 0; step < moving + settling; ++step) {
-      if (step == moving) p.v[0] = 0.0;
-      m->set_particles({p});
-      m->apply_boundaries();
-      first.swap(second);
-      m->advance(1, second);
-      p.x[0] += p.v[0];
-    }
-    average_loads(first, second, mean);
-    load[walls] = mean[0].force[0];
+    const ParticleMotion p{{15.7, 12.2, nz / 2.0}, {v, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core};
+    load[walls] = move_and_stop(*m, p, moving, settling).force[0];
   }
   // What the spring pulled: (2/3) rho d in each covered cell of the two wall layers (measured
   // -1.92 against this -2.36 before the walls moved with the solids).
@@ -104,16 +112,8 @@ TEST(PressureLoad, GrainMovingIntoAWallIsPushedBack) {
   periodic(s, 2);
   auto m = make_model(s);
   const double v = -1e-3;
-  ParticleMotion p{{15.7, 4.3, nz / 2.0}, {0, v, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core};
-  std::vector<LinkLoad> first, second, mean;
-  for (int step = 0; step < 20; ++step) {
-    m->set_particles({p});
-    m->apply_boundaries();
-    first.swap(second);
-    m->advance(1, second);
-    p.x[1] += p.v[1];
-  }
-  average_loads(first, second, mean);
-  std::printf("pressed %.3f cells into the wall: load %.3g across it\n", -20 * v, mean[0].force[1]);
-  EXPECT_GT(mean[0].force[1], 0.0);
+  const ParticleMotion p{{15.7, 4.3, nz / 2.0}, {0, v, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core};
+  const double load = move_and_stop(*m, p, 20, 0).force[1];
+  std::printf("pressed %.3f cells into the wall: load %.3g across it\n", -20 * v, load);
+  EXPECT_GT(load, 0.0);
 }
