@@ -51,11 +51,7 @@ void add_channel_drag(const Grid<T>& g, const Coverage& cov, const std::vector<C
   for (long c = 0; c < n; ++c) {
     Sum& s = sums[c];
     for (const Link& link : channels[c].links) {
-      const std::int32_t slot = cov.slot[link.cell];
-      double gamma_sum = 0.0;
-      for (std::uint32_t l = cov.begin[slot]; l < cov.begin[slot + 1]; ++l)
-        gamma_sum += cov.links[l].gamma;
-      const double b = psm_weight(std::min(1.0, gamma_sum), tau) * link.gamma / gamma_sum;
+      const double b = cell_weight(cov, cov.slot[link.cell], tau).share(link.gamma);
       double fi[kQ];
       for (int q = 0; q < kQ; ++q) fi[q] = g.next[q * g.cells + link.cell - g.offset[q]];
       const double rho = density(fi);

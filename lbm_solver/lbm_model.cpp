@@ -140,10 +140,7 @@ class Model final : public FluidModel {
     for (const GhostLink& l : boundaries_.wall_links()) {
       const std::int32_t s = cov_.slot[l.cell];
       if (s < 0) continue;
-      double gamma_sum = 0.0;
-      for (std::uint32_t k = cov_.begin[s]; k < cov_.begin[s + 1]; ++k)
-        gamma_sum += cov_.links[k].gamma;
-      const double b_total = psm_weight(std::min(1.0, gamma_sum), tau);
+      const CellWeight w = cell_weight(cov_, s, tau);
       const auto ijk = grid_.coords(l.cell);
       const double centre[3] = {ijk[0] + 0.5, ijk[1] + 0.5, ijk[2] + 0.5};
       double u[3] = {0.0, 0.0, 0.0};
@@ -151,7 +148,7 @@ class Model final : public FluidModel {
         if (cov_.links[k].particle < 0) continue;
         double v[3];
         link_solid_velocity(cov_.links[k], particles_, centre, v);
-        const double b = b_total * cov_.links[k].gamma / gamma_sum;
+        const double b = w.share(cov_.links[k].gamma);
         for (int a = 0; a < 3; ++a) u[a] += b * v[a];
       }
       const auto ghost = grid_.coords(l.dst % grid_.cells);

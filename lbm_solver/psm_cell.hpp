@@ -4,6 +4,7 @@
 // B = B(min(1, sum gamma_p)) and B_p = B gamma_p / sum gamma. Static solids (particle < 0)
 // are at rest, and their links' loads are left unwritten (nobody reads them).
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "coverage.hpp"
@@ -17,6 +18,19 @@ template <class T>
 inline T psm_weight(T gamma, double tau) {
   const T s(tau - 0.5);
   return gamma * s / ((T(1.0) - gamma) + s);
+}
+
+// A covered cell's weight B (of its links' summed gamma, capped at 1) and that sum: link l's
+// share is B gamma_l / sum, as psm_cell applies it.
+struct CellWeight {
+  double b_total, gamma_sum;
+  double share(double gamma) const { return b_total * gamma / gamma_sum; }
+};
+inline CellWeight cell_weight(const Coverage& cov, std::int32_t slot, double tau) {
+  double gamma_sum = 0.0;
+  for (std::uint32_t l = cov.begin[slot]; l < cov.begin[slot + 1]; ++l)
+    gamma_sum += cov.links[l].gamma;
+  return {psm_weight(std::min(1.0, gamma_sum), tau), gamma_sum};
 }
 
 // Velocity of a link's solid at the cell centre (lattice units): rest for a static solid.
