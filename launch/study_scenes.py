@@ -137,15 +137,22 @@ def _table(doc, dotted):
 def coarser_lattice(doc, factor):
     """The same sample on a lattice `factor` times coarser at the same relaxation time: dx x f,
     dt x f^2, DEM substeps x f^2 (the same DEM substep), and the channels' permeability held
-    (a channel_gamma is replaced by the permeability it gives at the base lattice)."""
+    (a channel_gamma, and the gamma of a porous [[fluid.solids]] region, is replaced by the
+    permeability it gives at the base lattice)."""
     lattice = _table(doc, "fluid.lattice")
     run, fluid, solid = _table(doc, "run"), _table(doc, "fluid"), _table(doc, "solid")
     dx, dt, nu = lattice["dx"], run["dt"], fluid["viscosity"]
-    if "channel_gamma" in lattice:
-        tau = 3 * nu * dt / dx**2 + 0.5
-        g, s = lattice.pop("channel_gamma"), tau - 0.5
+    s = 3 * nu * dt / dx**2  # tau - 1/2
+
+    def permeability(g):
         b = g * s / ((1 - g) + s)  # seed eq. 14
-        lattice["channel_permeability"] = s / 3 / (2 * b) * dx**2
+        return s / 3 / (2 * b) * dx**2
+
+    if "channel_gamma" in lattice:
+        lattice["channel_permeability"] = permeability(lattice.pop("channel_gamma"))
+    for region in fluid.get("solids", []):
+        if 0 < region.get("gamma", 1.0) < 1:
+            region["permeability"] = permeability(region.pop("gamma"))
     lattice["dx"] = dx * factor
     run["dt"] = dt * factor**2
     substeps = solid.get("substeps", 1) * factor**2

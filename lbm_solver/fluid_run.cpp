@@ -231,6 +231,12 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
       std::cout << "fluid: the drag on the channels' virtual solid loads the bonded grains\n";
     }
   }
+  for (std::size_t i = 0; i < fluid.solids.size(); ++i)
+    if (fluid.solids[i].gamma < 1.0)
+      std::cout << "fluid: porous solid " << i + 1 << " at solid fraction " << fluid.solids[i].gamma
+                << " (permeability "
+                << psm_permeability(fluid.solids[i].gamma, fluid.solid_weight(), fluid.dx)
+                << " m^2)\n";
   std::cout << "fluid: " << model->boundary_links() << " boundary links\n";
   try {  // an output that cannot be written is reported to the coupler
     FieldWriter writer(options.out, output_window(fluid), fluid.dx);

@@ -85,15 +85,15 @@ constexpr double kSampleArea = 0.08 * 0.064 - 0.5 * M_PI * kHoleR * kHoleR;  // 
 // the grains are (their cells' solid fractions change as they move), and which springs are in
 // tension or contact may differ between the runs.
 TEST(Hydrofrac, UnbreakableSampleDeformsLinearlyWithPressure) {
-  const std::string lo = fresh_out_dir("hydrofrac_linear_120k"),
-                    hi = fresh_out_dir("hydrofrac_linear_240k");
+  const std::string lo = fresh_out_dir("hydrofrac_linear_60k"),
+                    hi = fresh_out_dir("hydrofrac_linear_120k");
   Edit e;
-  e.duration = "1.0e-3";
+  e.duration = "8.0e-4";
   e.threshold = "1e3";
   e.heterogeneous = false;
-  e.pressure = "1.2e5";
+  e.pressure = "6.0e4";
   const std::string scene_lo = edited_scene(lo, e);
-  e.pressure = "2.4e5";
+  e.pressure = "1.2e5";
   const std::string scene_hi = edited_scene(hi, e);
   const int p_lo = start_scene(scene_lo, lo, {"--threads", "1"});
   const int p_hi = start_scene(scene_hi, hi, {"--threads", "1"});
@@ -115,19 +115,23 @@ TEST(Hydrofrac, UnbreakableSampleDeformsLinearlyWithPressure) {
   for (std::size_t i = 0; i < d1.size(); ++i) r2 += (d2[i] - ls * d1[i]) * (d2[i] - ls * d1[i]);
   const double misfit = std::sqrt(r2 / (ls * ls * s11));  // relative rms of d2 - ls d1
   std::printf(
-      "largest displacement %.4e m at 120 kPa, %.4e m at 240 kPa: ratio %.5f; least-squares "
+      "largest displacement %.4e m at 60 kPa, %.4e m at 120 kPa: ratio %.5f; least-squares "
       "ratio %.5f, relative misfit %.4e (runs %.1f s, %.1f s)\n",
       largest(d1), largest(d2), max_ratio, ls, misfit, r_lo.seconds, r_hi.seconds);
-  // Measured (this build; the runs are deterministic): largest displacement ratio 1.982,
-  // least-squares ratio 2.036, relative misfit 0.073. The misfit is almost all one grain
-  // (particle 11, the second largest displacement, 2.22 times its 120 kPa displacement, its y
-  // component changing sign); the other grains moving more than 1 % of the largest lie
-  // between 1.90 and 2.05 times theirs. At 240 kPa the lattice density varies by
-  // dp / (rho c_s^2) = 3.2 % and the inviscid inlet speed sqrt(2 dp / rho) has Mach 0.25
-  // (fluid.log), so percent-level departures from linearity are the fluid's. The tolerances
-  // (5 % on the ratios, 0.15 on the misfit) are 2.5 and 2 times the measured departures; a
-  // response quadratic in the pressure (ratio 4) or one without the fluid's load (ratio 1, or
-  // no displacement) fails them.
+  // Measured (this build; the runs are deterministic): largest displacement ratio 1.973,
+  // least-squares ratio 1.975, relative misfit 0.007. The response is linear only while the
+  // grains move a small part of a cell: the channels' partly solid cells stay where the bonds
+  // were made while the cores move, and B(gamma) is steep near the channels' gamma = 0.974, so
+  // the conductance at a core's edge changes faster than linearly with its displacement. The
+  // same pair over 4 ms (largest displacements 20 and 30 um, 0.025 and 0.04 cells) gives a
+  // ratio of 1.50; 120 and 240 kPa over 1 ms give 1.79 (measured with the unconfined sample;
+  // the walls that held the outline grains before kept them within a few um, and the ratio at
+  // 1.98). So the pressures and the time are small enough that the largest displacement stays
+  // below 0.02 cells. At 120 kPa the lattice density varies by dp / (rho c_s^2) = 1.6 % and the
+  // inviscid inlet speed sqrt(2 dp / rho) has Mach 0.18 (fluid.log). The tolerances (5 % on the
+  // ratios, 0.15 on the misfit) are 2 and 20 times the measured departures; a response
+  // quadratic in the pressure (ratio 4) or one without the fluid's load (ratio 1, or no
+  // displacement) fails them.
   ASSERT_GT(largest(d1), 0.0);
   EXPECT_NEAR(max_ratio, 2.0, 0.05 * 2.0);
   EXPECT_NEAR(ls, 2.0, 0.05 * 2.0);

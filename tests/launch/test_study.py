@@ -129,6 +129,17 @@ class Overrides(unittest.TestCase):
         self.assertAlmostEqual(lat["channel_permeability"] / (s_ / 3 * dx**2 / (2 * b)), 1.0)
         self.assertAlmostEqual(lat["channel_permeability"] / 8.3e-9, 1.0, delta=0.01)
 
+    def test_coarser_lattice_keeps_the_permeability_of_porous_regions(self):
+        base = load(FULL)
+        base["fluid"]["solids"] = [{"shape": "box", "min": [0, 0, 0], "max": [1, 1, 1],
+                                    "gamma": 0.8}, {"shape": "box", "min": [0, 0, 0],
+                                                    "max": [1, 1, 1]}]
+        doc = ss.apply_overrides(base, 0.23, 240e3, 1, lattice_factor=2)
+        porous, solid = doc["fluid"]["solids"]
+        self.assertNotIn("gamma", porous)
+        self.assertAlmostEqual(porous["permeability"] / 8.3e-9, 1.0, delta=0.01)
+        self.assertEqual(solid, {"shape": "box", "min": [0, 0, 0], "max": [1, 1, 1]})
+
     def test_grid(self):
         full = ss.plan(load(FULL), quick=False)
         self.assertEqual(len(full), 44)

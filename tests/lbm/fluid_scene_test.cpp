@@ -205,3 +205,26 @@ TEST(FluidScene, ChannelPermeabilityGivesTheGammaOfThatPermeability) {
                 .find("not both"),
             std::string::npos);
 }
+
+// A porous region may be given by its permeability, as the channels are: gamma is derived the
+// same way, so a strip that should conduct like the rock's channels keeps doing so at another
+// dx or tau.
+TEST(FluidScene, PorousSolidPermeabilityGivesTheGammaOfThatPermeability) {
+  const std::string box =
+      "dx = 5.0e-4\n[[fluid.solids]]\nshape = \"box\"\nmin = [0.0, 0.0, 0.0]\n"
+      "max = [0.008, 0.001, 0.012]\n";
+  const auto s =
+      load_fluid_scene(write_scene(edit("dx = 5.0e-4", box + "permeability = 1.0e-7")), "test");
+  ASSERT_EQ(s.fluid.solids.size(), 1u);
+  EXPECT_GT(s.fluid.solids[0].gamma, 0.0);
+  EXPECT_LT(s.fluid.solids[0].gamma, 1.0);
+  EXPECT_NEAR(
+      lbm::psm_permeability(s.fluid.solids[0].gamma, lbm::SolidWeight{s.fluid.tau}, s.fluid.dx),
+      1.0e-7, 1e-20);
+  EXPECT_NE(error_of(edit("dx = 5.0e-4", box + "permeability = 1.0e-8"))
+                .find("'fluid.solids[0].permeability': is below"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(edit("dx = 5.0e-4", box + "permeability = 1.0e-7\ngamma = 0.5")).find("not both"),
+      std::string::npos);
+}

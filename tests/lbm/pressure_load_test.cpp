@@ -117,3 +117,34 @@ TEST(PressureLoad, GrainMovingIntoAWallIsPushedBack) {
   std::printf("pressed %.3f cells into the wall: load %.3g across it\n", -20 * v, load);
   EXPECT_GT(load, 0.0);
 }
+
+// A grain whose face touches a wall is held across it by the wall (the test above: its covered
+// cells' fluid is a sealed film half a cell thick), so a sample that fills the box up to its
+// walls is confined. Separated from the wall by a strip of the channels' partly solid fluid
+// (here three cells at gamma 0.8, the seed's channel), the squeezed fluid drains through the
+// strip: the load of a grain moved 0.05 cells towards the wall relaxes to a small part of what
+// the wall holds it with.
+TEST(PressureLoad, GrainBehindAChannelStripIsNotHeldByTheWall) {
+  const int nx = 32, ny = 28, nz = 4;
+  const ConvexPolyhedron core = box_polyhedron(5.15, 4.3, nz / 2.0);
+  const double v = -2.5e-3;  // towards y_low
+  const int moving = 20, settling = 2000;
+  double load[2];
+  for (int strip = 0; strip < 2; ++strip) {
+    ModelSetup s = lattice_setup(nx, ny, nz, 0.55);
+    periodic(s, 0);
+    periodic(s, 2);
+    const double gap = strip ? 3.0 : 0.0;
+    if (strip) s.static_solids.push_back({[](const double p[3]) { return p[1] - 3.0; }, 0.8});
+    auto m = make_model(s);
+    const ParticleMotion p{
+        {15.7, gap + 4.3, nz / 2.0}, {0, v, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core};
+    load[strip] = move_and_stop(*m, p, moving, settling).force[1];
+  }
+  std::printf(
+      "moved %.3f cells towards the wall and held %d steps: load %.4g touching the "
+      "wall, %.4g behind a 3-cell strip at gamma 0.8\n",
+      -moving * v, settling, load[0], load[1]);
+  EXPECT_GT(load[0], 0.0);
+  EXPECT_LT(std::abs(load[1]), 0.05 * load[0]);
+}
