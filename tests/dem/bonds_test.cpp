@@ -140,14 +140,15 @@ TEST(DemBonds, ReportsThePeakLoadOfAnUnbrokenBond) {
   EXPECT_NE(line.find("bond 0"), std::string::npos) << line;
 }
 
-// The seed's sample has one sliver at the outlet corner: its sharp corner pulls its core back
-// so far that the cores across two of its interior edges do not face each other, so those
-// edges get no bond. The solid's log says so and names the elements.
+// The seed's sample has slivers at its two outlet corners (smallest angle 18.5 degrees): their
+// sharp corners pull their cores back so far that the cores across two interior edges of each
+// corner do not face each other, so those edges get no bond. The solid's log says so and
+// names the elements.
 TEST(Bonds, InteriorEdgesWithoutABondAreNamedInTheLog) {
   auto m = build_model(load_solid_scene(std::string(PF_SCENES) + "/hydrofrac.toml", "test"));
   std::string warning;
   for (const std::string& line : m->log)
     if (line.find("interior edges have no bond") != std::string::npos) warning = line;
-  EXPECT_NE(warning.find("2 interior edges have no bond"), std::string::npos) << warning;
-  EXPECT_NE(warning.find("501-502, 489-502"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("4 interior edges have no bond"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("488-489, 490-491, 488-501, 491-502"), std::string::npos) << warning;
 }
