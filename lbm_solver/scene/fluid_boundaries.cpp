@@ -4,7 +4,6 @@
 #include <optional>
 #include <set>
 
-#include "psm_permeability.hpp"
 #include "run/faces.hpp"
 
 namespace porefrac::lbm {
@@ -155,9 +154,7 @@ void read_static_solids(const TableReader& t, FluidSpec& f) {
     if (s.gamma <= 0.0 || s.gamma > 1.0) e.fail("gamma", "must be in (0, 1]");
     if (e.has("permeability")) {  // a property of the material, as channel_permeability
       if (e.has("gamma")) e.fail("permeability", "give gamma or permeability, not both");
-      s.gamma = channel_gamma_for(e.positive("permeability"), f.solid_weight(), f.dx);
-      if (!(s.gamma > 0.0 && s.gamma < 1.0))
-        e.fail("permeability", "is below what a partly solid cell can give at this dx and tau");
+      s.gamma = gamma_for_permeability(e, "permeability", f);
     }
     e.reject_unknown();
     f.solids.push_back(s);

@@ -146,11 +146,7 @@ void read_lattice(const TableReader& t, const scene::RunSpec& run, const scene::
     if (t.has("channel_gamma"))
       t.fail("channel_permeability", "give channel_gamma or channel_permeability, not both");
     f.channel_permeability = t.positive("channel_permeability");
-    f.channel_gamma = channel_gamma_for(f.channel_permeability, f.solid_weight(), f.dx);
-    if (!(f.channel_gamma > 0.0 && f.channel_gamma < 1.0))
-      t.fail("channel_permeability",
-             "is below what a partly solid cell can give at this dx and tau (nu dx^2 / 2 = " +
-                 shortest((f.tau - 0.5) / 3.0 * f.dx * f.dx / 2.0) + " m^2)");
+    f.channel_gamma = gamma_for_permeability(t, "channel_permeability", f);
   }
   t.reject_unknown();
 }
@@ -167,6 +163,14 @@ void check_pressures(const TableReader& t, const scene::RunSpec& run, const Flui
 }
 
 }  // namespace
+
+double gamma_for_permeability(const TableReader& t, const std::string& key, const FluidSpec& f) {
+  const double gamma = channel_gamma_for(t.positive(key), f.solid_weight(), f.dx);
+  if (!(gamma > 0.0 && gamma < 1.0))
+    t.fail(key, "is below what a partly solid cell can give at this dx and tau (nu dx^2 / 2 = " +
+                    shortest((f.tau - 0.5) / 3.0 * f.dx * f.dx / 2.0) + " m^2)");
+  return gamma;
+}
 
 FluidSpec read_fluid(const TableReader& t, const scene::RunSpec& run,
                      const scene::DomainSpec& domain) {

@@ -76,4 +76,9 @@ struct FluidSpec {
 FluidSpec read_fluid(const scene::TableReader& t, const scene::RunSpec& run,
                      const scene::DomainSpec& domain);
 
+// The gamma of a uniform partly solid region whose permeability is t's `key` (m^2) at f's dx
+// and tau (its lattice and weighting already read); refused where no gamma < 1 gives it.
+double gamma_for_permeability(const scene::TableReader& t, const std::string& key,
+                              const FluidSpec& f);
+
 }  // namespace porefrac::lbm
