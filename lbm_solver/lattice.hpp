@@ -33,9 +33,26 @@ inline constexpr std::array<int, kQ> kOpp = make_opposites();
 inline constexpr double kCs2 = 1.0 / 3.0;  // speed of sound squared (c = 1)
 
 // e_q . v and v . v.
+// acc + e x for a velocity component e in {-1, 0, 1}, without multiplying: the same value for
+// finite x when acc is not -0 (sums that start at +0), as x * 0 then leaves acc unchanged. In
+// unrolled loops e is a constant and the branches vanish.
+template <class T>
+PF_INLINE T add_along(T acc, int e, T x) {
+  return e > 0 ? acc + x : e < 0 ? acc - x : acc;
+}
+
+// e_q . v, summed over the axes in order: the sum of the three products up to the sign of a
+// zero result.
 template <class T>
 PF_INLINE T e_dot(int q, const T v[3]) {
-  return T(kE[q][0]) * v[0] + T(kE[q][1]) * v[1] + T(kE[q][2]) * v[2];
+  T s(0);
+  bool first = true;
+  for (int a = 0; a < 3; ++a) {
+    if (kE[q][a] == 0) continue;
+    s = first ? (kE[q][a] > 0 ? v[a] : -v[a]) : add_along(s, kE[q][a], v[a]);
+    first = false;
+  }
+  return s;
 }
 template <class T>
 PF_INLINE T dot(const T a[3], const T b[3]) {
@@ -64,9 +81,7 @@ PF_INLINE void moments(const T* fi, T& rho, T m[3]) {
   m[0] = m[1] = m[2] = T(0);
   PF_UNROLL for (int q = 0; q < kQ; ++q) {
     rho += fi[q];
-    m[0] += fi[q] * T(kE[q][0]);
-    m[1] += fi[q] * T(kE[q][1]);
-    m[2] += fi[q] * T(kE[q][2]);
+    for (int a = 0; a < 3; ++a) m[a] = add_along(m[a], kE[q][a], fi[q]);
   }
 }
 template <class T>

@@ -41,15 +41,31 @@ enum class SolidOperator { kBounceBackNonEquilibrium, kNobleTorczynski, kSuperpo
 inline constexpr const char* kSolidOperatorNames[] = {"bounce_back_non_equilibrium",
                                                       "noble_torczynski", "superposition"};
 
+// The other two operators' terms (bounce_back_term below serves the first).
 template <SolidOperator Op, class F, class E>
 PF_INLINE E solid_term(int q, const F* fi, const E* feq_s, const E* feq_f, E keep) {
+  static_assert(Op != SolidOperator::kBounceBackNonEquilibrium);
   const int o = kOpp[q];
   if constexpr (Op == SolidOperator::kNobleTorczynski)
     return (fi[o] - fi[q]) + (feq_s[q] - feq_f[o]);
-  else if constexpr (Op == SolidOperator::kSuperposition)
-    return (feq_s[q] - fi[q]) + keep * (fi[q] - feq_f[q]);
   else
-    return (fi[o] - feq_s[o]) - (fi[q] - feq_s[q]);
+    return (feq_s[q] - fi[q]) + keep * (fi[q] - feq_f[q]);
+}
+
+// The bounce-back-of-non-equilibrium term (seed eq. 13) of a direction q below its opposite:
+// with the even parts of the two equilibria cancelled, Omega_q = (f_-q - f_q) + 6 w_q rho
+// e_q.u_s, and Omega_-q = -Omega_q exactly. At rest (Moving false) the second term is 0.
+template <bool Moving, class F, class E>
+PF_INLINE E bounce_back_term(int q, const F* fi, E rho, const E u[3]) {
+  const E diff = E(fi[kOpp[q]]) - E(fi[q]);
+  if constexpr (Moving)
+    return diff + E(6.0 * kW[q]) * rho * e_dot(q, u);
+  else
+    return diff;
+}
+// Directions below their opposite: the ones whose term bounce_back_term computes.
+inline constexpr bool lower_of_pair(int q) {
+  return q > 0 && q < kOpp[q];
 }
 
 // A covered cell's weight B (of its links' summed gamma, capped at 1) and that sum: link l's
@@ -107,15 +123,28 @@ inline void psm_cell(const T* fi, const T* delta, T rho, const T u[3], const Sol
     double vs[3];
     link_solid_velocity(links[l], p, centre, vs);
     const double b = b_total * links[l].gamma / gamma_sum;
-    double feq_s[kQ];
-    PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, vs[0], vs[1], vs[2]);
     const bool moving = links[l].particle >= 0;  // a static solid's load goes nowhere
     double mom[3] = {0.0, 0.0, 0.0};
-    PF_UNROLL for (int q = 0; q < kQ; ++q) {
-      const double omega_s = b * solid_term<Op>(q, fi, feq_s, feq_f, keep);
-      out[q] += static_cast<T>(omega_s);
-      if (moving)
-        for (int a = 0; a < 3; ++a) mom[a] += omega_s * kE[q][a];
+    if constexpr (Op == SolidOperator::kBounceBackNonEquilibrium) {
+      PF_UNROLL for (int q = 0; q < kQ; ++q) {
+        if (!lower_of_pair(q)) continue;
+        const double omega_s =
+            b * (moving ? bounce_back_term<true>(q, fi, static_cast<double>(rho), vs)
+                        : bounce_back_term<false>(q, fi, static_cast<double>(rho), vs));
+        out[q] += static_cast<T>(omega_s);
+        out[kOpp[q]] -= static_cast<T>(omega_s);
+        if (moving)  // Omega_q e_q + Omega_-q e_-q
+          for (int a = 0; a < 3; ++a) mom[a] = add_along(mom[a], kE[q][a], 2.0 * omega_s);
+      }
+    } else {
+      double feq_s[kQ];
+      PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, vs[0], vs[1], vs[2]);
+      PF_UNROLL for (int q = 0; q < kQ; ++q) {
+        const double omega_s = b * solid_term<Op>(q, fi, feq_s, feq_f, keep);
+        out[q] += static_cast<T>(omega_s);
+        if (moving)
+          for (int a = 0; a < 3; ++a) mom[a] = add_along(mom[a], kE[q][a], omega_s);
+      }
     }
     if (moving) set_link_load(mom, p[links[l].particle], centre, loads[l]);
   }

@@ -2,7 +2,7 @@
 // The partially saturated collision of psm_cell.hpp on the W cells of one vector of a double
 // lattice, with the same operations per lane in the same order, so the same bits. A cell's
 // links are its static solids' (sorted first) and then its particles'. The static links go
-// first, one round per link on all lanes at once; at rest their equilibrium is w_q rho exactly,
+// first, one round per link on all lanes at once; at rest their bounce-back term is f_-q - f_q,
 // and their loads go nowhere. Then the particles' links, one round each (lanes without that
 // link keep their value); a round whose lanes all belong to one particle computes that
 // particle's velocities and loads as vectors. Uncovered lanes get the fluid update (B = 0).
@@ -75,15 +75,28 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
     }
     return b_total * V::load(link_gamma) / V::load(sum);
   };
+  // Adds a link's term of direction q on the lanes that have the link, and its negative to the
+  // opposite direction (Omega_-q = -Omega_q for the bounce-back operator).
+  auto add_pair = [&](const bool(&has)[W], int q, V omega_s) __attribute__((always_inline)) {
+    out[q] = select(has, out[q] + omega_s, out[q]);
+    out[kOpp[q]] = select(has, out[kOpp[q]] - omega_s, out[kOpp[q]]);
+  };
   if (static_rounds > 0) {
     V feq_s[kQ];  // equilibrium(q, rho, 0, 0) = w_q rho (1 + 0) exactly
-    PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = V(kW[q]) * rho;
+    if constexpr (Op != SolidOperator::kBounceBackNonEquilibrium)
+      PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = V(kW[q]) * rho;
     for (int n = 0; n < static_rounds; ++n) {
       bool has[W];
       for (int l = 0; l < W; ++l) has[l] = n < n_static[l];
       const V bv = link_weight(has, [&](int l) { return first[l] + n; });
-      PF_UNROLL for (int q = 0; q < kQ; ++q) {
-        out[q] = select(has, out[q] + bv * solid_term<Op>(q, fi, feq_s, feq_f, keep), out[q]);
+      if constexpr (Op == SolidOperator::kBounceBackNonEquilibrium) {
+        PF_UNROLL for (int q = 0; q < kQ; ++q) {
+          if (lower_of_pair(q)) add_pair(has, q, bv * bounce_back_term<false>(q, fi, rho, u_fluid));
+        }
+      } else {
+        PF_UNROLL for (int q = 0; q < kQ; ++q) {
+          out[q] = select(has, out[q] + bv * solid_term<Op>(q, fi, feq_s, feq_f, keep), out[q]);
+        }
       }
     }
   }
@@ -119,13 +132,23 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
       }
       for (int a = 0; a < 3; ++a) u[a] = V::load(vs[a]);
     }
-    const V uu = dot(u, u);
-    V feq_s[kQ], mom[3] = {V(0.0), V(0.0), V(0.0)};
-    PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, e_dot(q, u), uu);
-    PF_UNROLL for (int q = 0; q < kQ; ++q) {
-      const V omega_s = bv * solid_term<Op>(q, fi, feq_s, feq_f, keep);
-      out[q] = select(has, out[q] + omega_s, out[q]);
-      for (int a = 0; a < 3; ++a) mom[a] += omega_s * V(kE[q][a]);
+    V mom[3] = {V(0.0), V(0.0), V(0.0)};
+    if constexpr (Op == SolidOperator::kBounceBackNonEquilibrium) {
+      PF_UNROLL for (int q = 0; q < kQ; ++q) {
+        if (!lower_of_pair(q)) continue;
+        const V omega_s = bv * bounce_back_term<true>(q, fi, rho, u);
+        add_pair(has, q, omega_s);
+        for (int a = 0; a < 3; ++a) mom[a] = add_along(mom[a], kE[q][a], V(2.0) * omega_s);
+      }
+    } else {
+      const V uu = dot(u, u);
+      V feq_s[kQ];
+      PF_UNROLL for (int q = 0; q < kQ; ++q) feq_s[q] = equilibrium(q, rho, e_dot(q, u), uu);
+      PF_UNROLL for (int q = 0; q < kQ; ++q) {
+        const V omega_s = bv * solid_term<Op>(q, fi, feq_s, feq_f, keep);
+        out[q] = select(has, out[q] + omega_s, out[q]);
+        for (int a = 0; a < 3; ++a) mom[a] = add_along(mom[a], kE[q][a], omega_s);
+      }
     }
     if (who >= 0) {  // set_link_load on all lanes: force -mom, torque r x force
       const V f[3] = {-mom[0], -mom[1], -mom[2]};
