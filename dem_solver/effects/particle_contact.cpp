@@ -142,7 +142,8 @@ void ParticleContactEffect::add(const Bodies& b, Loads& loads, const Substep& st
   depth_.resize(active_.size());
   // The linear spring without a virtual call per point.
   const auto* linear = dynamic_cast<const LinearSpring*>(law_.get());
-#pragma omp parallel for schedule(dynamic, 64) if (parallel_)
+  // Static: each thread keeps the same pairs, and their springs stay in its cache.
+#pragma omp parallel for schedule(static, 64) if (parallel_)
   for (long a = 0; a < na; ++a) {
     const int p = active_[a];
     const auto [i, j] = pairs[p];

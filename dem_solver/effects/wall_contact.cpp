@@ -27,7 +27,8 @@ void WallContactEffect::add(const Bodies& b, Loads& loads, const Substep& step) 
   springs_.resize(b.size());
   depth_.resize(b.size(), 0.0);
   const long n = static_cast<long>(b.size());
-#pragma omp parallel for schedule(dynamic, 64) if (worth_parallel(n, kWallBodyNs))
+  // Static: each thread keeps the same bodies, and their springs stay in its cache.
+#pragma omp parallel for schedule(static, 64) if (worth_parallel(n, kWallBodyNs))
   for (long i = 0; i < n; ++i) {
     if (b.fixed[i] == kFixAll) continue;
     thread_local std::vector<ContactPoint> points;
