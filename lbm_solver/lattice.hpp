@@ -32,7 +32,6 @@ inline constexpr std::array<int, kQ> kOpp = make_opposites();
 
 inline constexpr double kCs2 = 1.0 / 3.0;  // speed of sound squared (c = 1)
 
-// e_q . v and v . v.
 // acc + e x for a velocity component e in {-1, 0, 1}, without multiplying: the same value for
 // finite x when acc is not -0 (sums that start at +0), as x * 0 then leaves acc unchanged. In
 // unrolled loops e is a constant and the branches vanish.
@@ -54,6 +53,7 @@ PF_INLINE T e_dot(int q, const T v[3]) {
   }
   return s;
 }
+// a . b
 template <class T>
 PF_INLINE T dot(const T a[3], const T b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
