@@ -12,7 +12,6 @@ constexpr double kMinParallelWorkNs = 500e3;
 constexpr double kCoreUpdateNs = 60.0;       // world vertices, normals and boxes of one core
 constexpr double kCandidateSearchNs = 70.0;  // one Verlet pair searched for candidate features
 constexpr double kCandidateNs = 30.0;        // one candidate feature pair, per substep
-constexpr double kSpherePairNs = 30.0;       // one Verlet pair with a sphere, per substep
 constexpr double kBondNs = 40.0;             // one bond
 constexpr double kIntegrateSphereNs = 30.0;  // one sphere
 constexpr double kIntegrateCoreNs = 180.0;   // one spheropolyhedron
