@@ -54,14 +54,15 @@ PF_INLINE E solid_term(int q, const F* fi, const E* feq_s, const E* feq_f, E kee
 
 // The bounce-back-of-non-equilibrium term (seed eq. 13) of a direction q below its opposite:
 // with the even parts of the two equilibria cancelled, Omega_q = (f_-q - f_q) + 6 w_q rho
-// e_q.u_s, and Omega_-q = -Omega_q exactly. At rest (Moving false) the second term is 0.
-template <bool Moving, class F, class E>
+// e_q.u_s, and Omega_-q = -Omega_q exactly. A static solid is at rest: f_-q - f_q alone. E is
+// the type the term is computed in (double for single-precision populations F).
+template <class E, class F>
+PF_INLINE E bounce_back_term(int q, const F* fi) {
+  return E(fi[kOpp[q]]) - E(fi[q]);
+}
+template <class E, class F>
 PF_INLINE E bounce_back_term(int q, const F* fi, E rho, const E u[3]) {
-  const E diff = E(fi[kOpp[q]]) - E(fi[q]);
-  if constexpr (Moving)
-    return diff + E(6.0 * kW[q]) * rho * e_dot(q, u);
-  else
-    return diff;
+  return bounce_back_term<E>(q, fi) + E(6.0 * kW[q]) * rho * e_dot(q, u);
 }
 // Directions below their opposite: the ones whose term bounce_back_term computes.
 inline constexpr bool lower_of_pair(int q) {
@@ -129,8 +130,8 @@ inline void psm_cell(const T* fi, const T* delta, T rho, const T u[3], const Sol
       PF_UNROLL for (int q = 0; q < kQ; ++q) {
         if (!lower_of_pair(q)) continue;
         const double omega_s =
-            b * (moving ? bounce_back_term<true>(q, fi, static_cast<double>(rho), vs)
-                        : bounce_back_term<false>(q, fi, static_cast<double>(rho), vs));
+            b * (moving ? bounce_back_term<double>(q, fi, static_cast<double>(rho), vs)
+                        : bounce_back_term<double>(q, fi));
         out[q] += static_cast<T>(omega_s);
         out[kOpp[q]] -= static_cast<T>(omega_s);
         if (moving)  // Omega_q e_q + Omega_-q e_-q

@@ -91,7 +91,7 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
       const V bv = link_weight(has, [&](int l) { return first[l] + n; });
       if constexpr (Op == SolidOperator::kBounceBackNonEquilibrium) {
         PF_UNROLL for (int q = 0; q < kQ; ++q) {
-          if (lower_of_pair(q)) add_pair(has, q, bv * bounce_back_term<false>(q, fi, rho, u_fluid));
+          if (lower_of_pair(q)) add_pair(has, q, bv * bounce_back_term<V>(q, fi));
         }
       } else {
         PF_UNROLL for (int q = 0; q < kQ; ++q) {
@@ -136,7 +136,7 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
     if constexpr (Op == SolidOperator::kBounceBackNonEquilibrium) {
       PF_UNROLL for (int q = 0; q < kQ; ++q) {
         if (!lower_of_pair(q)) continue;
-        const V omega_s = bv * bounce_back_term<true>(q, fi, rho, u);
+        const V omega_s = bv * bounce_back_term<V>(q, fi, rho, u);
         add_pair(has, q, omega_s);
         for (int a = 0; a < 3; ++a) mom[a] = add_along(mom[a], kE[q][a], V(2.0) * omega_s);
       }
