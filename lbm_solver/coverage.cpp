@@ -98,12 +98,16 @@ void particle_cells(const ParticleMotion& m, const int n[3], int lo[3], int hi[3
   }
 }
 
-// A bare prism (no dilation) standing along z: its cells' fractions are exact, the base
-// polygon's area in each cell's square times the overlap in z. False when the particle is not
-// such a prism (then it is sampled).
-template <class T>
-bool upright_prism_links(const Grid<T>& g, const ParticleMotion& m, std::int32_t index,
-                         std::vector<Link>& out) {
+// A bare prism (no dilation) standing along z, in world lattice coordinates: its base polygon
+// (n corners) and its extent in z.
+struct UprightPrism {
+  double xy[16];
+  int n;
+  double z0, z1;
+};
+
+// False when the particle is not such a prism (then it is sampled).
+bool upright_prism(const ParticleMotion& m, UprightPrism& out) {
   constexpr double kUpright = 1e-9;
   if (!m.core || m.radius != 0.0 || m.core->prism_base() < 0) return false;
   double axis[3];
@@ -111,22 +115,102 @@ bool upright_prism_links(const Grid<T>& g, const ParticleMotion& m, std::int32_t
   to_world(m.q, a.data(), axis);
   if (std::abs(axis[0]) > kUpright || std::abs(axis[1]) > kUpright) return false;
   const auto& loop = m.core->face(m.core->prism_base());
-  double xy[16], zb = 0.0;
+  if (loop.size() > 8) return false;
+  double zb = 0.0;
   for (std::size_t c = 0; c < loop.size(); ++c) {
     double w[3];
     to_world(m.q, m.core->vertices()[loop[c]].data(), w);
-    xy[2 * c] = m.x[0] + w[0];
-    xy[2 * c + 1] = m.x[1] + w[1];
+    out.xy[2 * c] = m.x[0] + w[0];
+    out.xy[2 * c + 1] = m.x[1] + w[1];
     zb += (m.x[2] + w[2]) / static_cast<double>(loop.size());
   }
+  out.n = static_cast<int>(loop.size());
   const double zt = zb + (axis[2] > 0.0 ? 1.0 : -1.0) * m.core->prism_height();
+  out.z0 = std::min(zb, zt);
+  out.z1 = std::max(zb, zt);
+  return true;
+}
+
+// The prism's cells, with fractions exact: the base polygon's area in each cell's square times
+// the overlap in z.
+template <class T>
+void upright_prism_links(const Grid<T>& g, const UprightPrism& u, std::int32_t index,
+                         std::vector<Link>& out) {
   const int cells[3] = {g.nx, g.ny, g.nz};
   out.clear();
-  for_each_prism_cell(xy, static_cast<int>(loop.size()), std::min(zb, zt), std::max(zb, zt), cells,
-                      [&](int i, int j, int k, double f) {
-                        out.push_back({g.index(i, j, k), index, f});
-                      });
-  return true;
+  for_each_prism_cell(u.xy, u.n, u.z0, u.z1, cells, [&](int i, int j, int k, double f) {
+    out.push_back({g.index(i, j, k), index, f});
+  });
+}
+
+// The convex polygon xy (n corners, either orientation) with every edge moved out by d (its
+// corners mitred: it contains every point within d of the polygon).
+void offset_polygon(const double* xy, int n, double d, double* out) {
+  double area2 = 0.0;
+  for (int c = 0; c < n; ++c) {
+    const int e = (c + 1) % n;
+    area2 += xy[2 * c] * xy[2 * e + 1] - xy[2 * e] * xy[2 * c + 1];
+  }
+  const double side = area2 > 0.0 ? 1.0 : -1.0;  // outward normal of edge (dx, dy): (dy, -dx)
+  auto normal = [&](int c, double nv[2]) {
+    const int e = (c + 1) % n;
+    const double dx = xy[2 * e] - xy[2 * c], dy = xy[2 * e + 1] - xy[2 * c + 1];
+    const double len = std::hypot(dx, dy);
+    nv[0] = len > 0.0 ? side * dy / len : 0.0;
+    nv[1] = len > 0.0 ? -side * dx / len : 0.0;
+  };
+  for (int c = 0; c < n; ++c) {
+    double a[2], b[2];
+    normal((c + n - 1) % n, a);
+    normal(c, b);
+    const double s = d / std::max(1.0 + a[0] * b[0] + a[1] * b[1], 1e-3);
+    out[2 * c] = xy[2 * c] + s * (a[0] + b[0]);
+    out[2 * c + 1] = xy[2 * c + 1] + s * (a[1] + b[1]);
+  }
+}
+
+// exact's links (in cell order) on the cells they have and, for an upright prism, on every
+// cell within kCoverMargin of its base, with gamma 0 where exact has none.
+template <class T>
+void with_margin(const Grid<T>& g, const ParticleMotion& m, std::int32_t index,
+                 const std::vector<Link>& exact, std::vector<Link>& out) {
+  UprightPrism u;
+  if (!upright_prism(m, u)) {
+    out = exact;
+    return;
+  }
+  UprightPrism wide = u;
+  offset_polygon(u.xy, u.n, kCoverMargin, wide.xy);
+  thread_local std::vector<Link> reach;
+  upright_prism_links(g, wide, index, reach);
+  out.clear();
+  std::size_t a = 0;
+  for (const Link& r : reach) {
+    for (; a < exact.size() && exact[a].cell < r.cell; ++a) out.push_back(exact[a]);
+    if (a < exact.size() && exact[a].cell == r.cell)
+      out.push_back(exact[a++]);
+    else
+      out.push_back({r.cell, index, 0.0});
+  }
+  out.insert(out.end(), exact.begin() + static_cast<std::ptrdiff_t>(a), exact.end());
+}
+
+// before's cells with exact's gammas (0 where exact has none), if exact has no other cells.
+bool keep_cells(const std::vector<Link>& exact, const std::vector<Link>& before,
+                std::vector<Link>& out) {
+  if (exact.size() > before.size()) return false;
+  out.resize(before.size());
+  std::size_t a = 0;
+  for (std::size_t b = 0; b < before.size(); ++b) {
+    out[b] = before[b];
+    if (a < exact.size() && exact[a].cell == before[b].cell)
+      out[b].gamma = exact[a++].gamma;
+    else if (a < exact.size() && exact[a].cell < before[b].cell)
+      return false;
+    else
+      out[b].gamma = 0.0;
+  }
+  return a == exact.size();
 }
 
 // The links of one particle, in cell order. A cell whose centre is more than half a diagonal
@@ -134,7 +218,10 @@ bool upright_prism_links(const Grid<T>& g, const ParticleMotion& m, std::int32_t
 template <class T>
 void particle_links(const Grid<T>& g, const ParticleMotion& m, std::int32_t index, int depth,
                     std::vector<Link>& out) {
-  if (upright_prism_links(g, m, index, out)) return;
+  if (UprightPrism u; upright_prism(m, u)) {
+    upright_prism_links(g, u, index, out);
+    return;
+  }
   out.clear();
   const int n[3] = {g.nx, g.ny, g.nz};
   int lo[3], hi[3];
@@ -166,18 +253,18 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
   cov.scratch.resize(p.size());
   cov.fresh.resize(p.size());
   cov.position.resize(p.size());
-  cov.same_cells.assign(p.size(), 0);
+  cov.kept_cells.assign(p.size(), 0);
 #pragma omp parallel for schedule(dynamic, 4) if (np > 8)
   for (long pi = 0; pi < np; ++pi) {
+    thread_local std::vector<Link> exact;
+    const auto index = static_cast<std::int32_t>(pi);
+    particle_links(g, p[pi], index, depth, exact);
     std::vector<Link>& now = cov.fresh[pi];
-    const std::vector<Link>& before = cov.scratch[pi];
-    particle_links(g, p[pi], static_cast<std::int32_t>(pi), depth, now);
-    cov.same_cells[pi] = same_sources && now.size() == before.size() &&
-                         std::equal(now.begin(), now.end(), before.begin(),
-                                    [](const Link& a, const Link& b) { return a.cell == b.cell; });
+    cov.kept_cells[pi] = same_sources && keep_cells(exact, cov.scratch[pi], now);
+    if (!cov.kept_cells[pi]) with_margin(g, p[pi], index, exact, now);
   }
-  const bool in_place = same_sources && std::all_of(cov.same_cells.begin(), cov.same_cells.end(),
-                                                    [](std::uint8_t same) { return same != 0; });
+  const bool in_place = same_sources && std::all_of(cov.kept_cells.begin(), cov.kept_cells.end(),
+                                                    [](std::uint8_t kept) { return kept != 0; });
 #pragma omp parallel for schedule(dynamic, 4) if (np > 8)
   for (long pi = 0; pi < np; ++pi) {
     cov.scratch[pi].swap(cov.fresh[pi]);
@@ -186,8 +273,10 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
       continue;
     }
     const std::vector<Link>& now = cov.scratch[pi];
+    const std::vector<Link>& before = cov.fresh[pi];  // the same cells (kept)
     const std::uint32_t* at = cov.position[pi].data();
-    for (std::size_t n = 0; n < now.size(); ++n) cov.links[at[n]].gamma = now[n].gamma;
+    for (std::size_t n = 0; n < now.size(); ++n)  // a grain's inner cells stay at 1
+      if (now[n].gamma != before[n].gamma) cov.links[at[n]].gamma = now[n].gamma;
   }
   if (in_place) return;
   cov.statics_changed = false;

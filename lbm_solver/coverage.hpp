@@ -37,11 +37,14 @@ struct Coverage {
   std::vector<std::vector<std::uint32_t>> position;  // per particle, where they are in links
   std::vector<std::uint32_t> count;                  // per cell, for the merge
   std::vector<std::vector<Link>> fresh;              // per particle, this imprint's links
-  std::vector<std::uint8_t> same_cells;              // per particle: fresh covers scratch's cells
+  std::vector<std::uint8_t> kept_cells;              // per particle: fresh has scratch's cells
   // Set by whoever changes the static links that cover() gets; cover() then merges anew.
   bool statics_changed = true;
   std::size_t static_count = 0;  // static links of the last merge
 };
+
+// How far (lattice units) an upright prism's cells reach beyond its base (see cover()).
+inline constexpr double kCoverMargin = 0.25;
 
 // Signed distance (lattice units, negative inside) to a solid's surface.
 using SignedDistance = std::function<double(const double p[3])>;
@@ -62,8 +65,11 @@ void add_static_solid(const Grid<T>& g, const SignedDistance& d, double value, i
 void sort_static_links(std::vector<Link>& links);
 
 // Rebuilds cov from the static links (sorted by sort_static_links) plus the particles (keeps
-// storage between steps). When the static links are those of the last call (statics_changed
-// false) and every particle covers the same cells as then, only the particles' gammas are
+// storage between steps). A particle keeps the cells of its last links while it covers no
+// others, those it left with gamma 0 (links of gamma 0 hold nothing: the collisions skip
+// them); when it needs a new set, an upright prism takes the cells within kCoverMargin of its
+// base, so that small motions keep it. When the static links are those of the last call
+// (statics_changed false) and every particle keeps its cells, only the particles' gammas are
 // rewritten in place: the merge would put every link where it already is.
 template <class T>
 void cover(const Grid<T>& g, const std::vector<Link>& static_links,

@@ -2,7 +2,9 @@
 // The partially saturated collision of one cell (seed eq. 12, generalised to several
 // particles as in waLBerla): out = f + (1 - B) delta_fluid + sum_p B_p Omega^s_p, with
 // B = B(min(1, sum gamma_p)) and B_p = B gamma_p / sum gamma. Static solids (particle < 0)
-// are at rest, and their links' loads are left unwritten (nobody reads them).
+// are at rest, and their links' loads are left unwritten (nobody reads them). A link of
+// gamma 0 (a cell its particle has left, coverage.hpp) holds nothing: it is skipped, its load
+// set to 0.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -73,7 +75,7 @@ inline constexpr bool lower_of_pair(int q) {
 // share is B gamma_l / sum, as psm_cell applies it.
 struct CellWeight {
   double b_total, gamma_sum;
-  double share(double gamma) const { return b_total * gamma / gamma_sum; }
+  double share(double gamma) const { return gamma == 0.0 ? 0.0 : b_total * gamma / gamma_sum; }
 };
 inline CellWeight cell_weight(const Coverage& cov, std::int32_t slot, const SolidWeight& weight) {
   double gamma_sum = 0.0;
@@ -121,10 +123,14 @@ inline void psm_cell(const T* fi, const T* delta, T rho, const T u[3], const Sol
   const double b_total = weight(std::min(1.0, gamma_sum));
   PF_UNROLL for (int q = 0; q < kQ; ++q) out[q] = fi[q] + static_cast<T>(1.0 - b_total) * delta[q];
   for (std::size_t l = 0; l < n_links; ++l) {
+    const bool moving = links[l].particle >= 0;  // a static solid's load goes nowhere
+    if (links[l].gamma == 0.0) {
+      if (moving) loads[l] = Load{};
+      continue;
+    }
     double vs[3];
     link_solid_velocity(links[l], p, centre, vs);
     const double b = b_total * links[l].gamma / gamma_sum;
-    const bool moving = links[l].particle >= 0;  // a static solid's load goes nowhere
     double mom[3] = {0.0, 0.0, 0.0};
     if constexpr (Op == SolidOperator::kBounceBackNonEquilibrium) {
       PF_UNROLL for (int q = 0; q < kQ; ++q) {

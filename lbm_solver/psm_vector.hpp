@@ -4,8 +4,9 @@
 // links are its static solids' (sorted first) and then its particles'. The static links go
 // first, one round per link on all lanes at once; at rest their bounce-back term is f_-q - f_q,
 // and their loads go nowhere. Then the particles' links, one round each (lanes without that
-// link keep their value); a round whose lanes all belong to one particle computes that
-// particle's velocities and loads as vectors. Uncovered lanes get the fluid update (B = 0).
+// link, or whose link has gamma 0, keep their value); a round whose lanes all belong to one
+// particle computes that particle's velocities and loads as vectors. Uncovered lanes get the
+// fluid update (B = 0).
 // Only for functions compiled for a vector instruction set (see simd.hpp).
 #include <cstdint>
 #include <vector>
@@ -57,6 +58,7 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
       const Link& link = cov.links[first[l] + q];
       gamma_sum[l] += link.gamma;
       n_static[l] += link.particle < 0;
+      if (link.gamma == 0.0 && link.particle >= 0) loads[first[l] + q] = LinkLoad{};
     }
     n_moving[l] = n - n_static[l];
     gamma_capped[l] = std::min(1.0, gamma_sum[l]);
@@ -109,16 +111,27 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
     centre[1] = V(j + 0.5);
     centre[2] = V(k + 0.5);
   }
+  // Round n takes each lane's n-th moving link of gamma > 0 (links of gamma 0 hold nothing):
+  // next[l] is that link, end[l] the end of the lane's links.
+  std::uint32_t next[W], end[W];
+  bool has[W];
+  for (int l = 0; l < W; ++l) {
+    next[l] = first[l] + n_static[l];
+    end[l] = next[l] + n_moving[l];
+    has[l] = false;
+  }
   for (int n = 0; n < moving_rounds; ++n) {
-    bool has[W];
     std::int32_t who = -1;  // the round's particle, or -2 if its lanes have several
     for (int l = 0; l < W; ++l) {
-      has[l] = n < n_moving[l];
+      next[l] += has[l];
+      while (next[l] < end[l] && cov.links[next[l]].gamma == 0.0) ++next[l];
+      has[l] = next[l] < end[l];
       if (!has[l]) continue;
-      const std::int32_t particle = cov.links[first[l] + n_static[l] + n].particle;
+      const std::int32_t particle = cov.links[next[l]].particle;
       who = who == -1 || who == particle ? particle : -2;
     }
-    auto at = [&](int l) { return first[l] + n_static[l] + n; };
+    if (who == -1) break;
+    auto at = [&](int l) { return next[l]; };
     const V bv = link_weight(has, at);
     V u[3], r[3];
     if (who >= 0) {

@@ -73,14 +73,17 @@ std::vector<ParticleMotion> spheres() {
 struct Box {
   std::vector<double> populations;  // interior, as double
   std::vector<LinkLoad> loads;
+  std::vector<LinkLoad> per_particle;  // the loads summed per sphere
 };
 
 // A periodic box with a perturbed forced flow, n steps, vector rows on or off; nx = 21 is no
 // multiple of a vector, so every row ends in cells that the vector loop leaves to the
-// cell-by-cell code. With solids, the spheres and the slab are imprinted.
+// cell-by-cell code. With solids, the spheres and the slab are imprinted; with kept, first
+// spheres 0.6 larger, so that the imprint keeps their cells and the cells the spheres do not
+// reach hold links of gamma 0 (coverage.hpp).
 template <class T>
 Box forced_box(const Collision& c, VectorRows rows, int n, bool solids = false,
-               SolidOperator op = SolidOperator::kBounceBackNonEquilibrium) {
+               SolidOperator op = SolidOperator::kBounceBackNonEquilibrium, bool kept = false) {
   limit_vector_rows(rows);
   Grid<T> g(21, 7, 9);
   for (int q = 0; q < kQ; ++q)
@@ -102,6 +105,11 @@ Box forced_box(const Collision& c, VectorRows rows, int n, bool solids = false,
     add_static_solid(
         g, [](const double x[3]) { return x[2] - 1.7; }, 0.8, 2, slab);
     sort_static_links(slab);
+    if (kept) {
+      std::vector<ParticleMotion> larger = p;
+      for (ParticleMotion& m : larger) m.radius += 0.6;
+      cover(g, slab, larger, 2, cov);
+    }
     cover(g, slab, p, 2, cov);
   }
   Box out;
@@ -110,6 +118,7 @@ Box forced_box(const Collision& c, VectorRows rows, int n, bool solids = false,
     EXPECT_TRUE(collide_stream(g, o, cov, p, out.loads).healthy);
   }
   limit_vector_rows(VectorRows::kBest);
+  sum_loads(cov, out.loads, p.size(), out.per_particle);
   for (int q = 0; q < kQ; ++q)
     for (int k = 0; k < g.nz; ++k)
       for (int j = 0; j < g.ny; ++j)
@@ -121,10 +130,11 @@ Box forced_box(const Collision& c, VectorRows rows, int n, bool solids = false,
 // machine lacks one, its rows are the portable loop's and the comparison is trivially equal).
 template <class T>
 void expect_same_bits(const Collision& c, bool solids,
-                      SolidOperator op = SolidOperator::kBounceBackNonEquilibrium) {
-  const Box a = forced_box<T>(c, VectorRows::kPortable, 12, solids, op);
+                      SolidOperator op = SolidOperator::kBounceBackNonEquilibrium,
+                      bool kept = false) {
+  const Box a = forced_box<T>(c, VectorRows::kPortable, 12, solids, op, kept);
   for (const VectorRows rows : {VectorRows::kAvx2, VectorRows::kBest}) {
-    const Box b = forced_box<T>(c, rows, 12, solids, op);
+    const Box b = forced_box<T>(c, rows, 12, solids, op, kept);
     ASSERT_EQ(a.populations.size(), b.populations.size());
     EXPECT_EQ(std::memcmp(a.populations.data(), b.populations.data(),
                           a.populations.size() * sizeof(double)),
@@ -157,6 +167,8 @@ TEST(Lattice, VectorRowsWithSolidsGiveTheBitsOfThePortableLoop) {
           SolidOperator::kSuperposition}) {
       expect_same_bits<double>(c, true, op);
       expect_same_bits<float>(c, true, op);
+      expect_same_bits<double>(c, true, op, true);
+      expect_same_bits<float>(c, true, op, true);
     }
   // The three solid operators are different schemes.
   const Box bbne = forced_box<double>(Bgk{}, VectorRows::kBest, 4, true),
@@ -167,4 +179,24 @@ TEST(Lattice, VectorRowsWithSolidsGiveTheBitsOfThePortableLoop) {
   EXPECT_NE(bbne.populations, nt.populations);
   EXPECT_NE(bbne.populations, sup.populations);
   EXPECT_NE(nt.populations, sup.populations);
+}
+
+// Links of gamma 0, which the imprint keeps on cells a particle has left, hold nothing: the
+// same populations and the same summed loads as without them, to the bit.
+TEST(Lattice, LinksOfGammaZeroChangeNoBit) {
+  for (const SolidOperator op : {SolidOperator::kBounceBackNonEquilibrium,
+                                 SolidOperator::kNobleTorczynski, SolidOperator::kSuperposition})
+    for (const VectorRows rows : {VectorRows::kPortable, VectorRows::kBest}) {
+      const Box exact = forced_box<double>(Bgk{}, rows, 6, true, op),
+                kept = forced_box<double>(Bgk{}, rows, 6, true, op, true);
+      ASSERT_GT(kept.loads.size(), exact.loads.size());  // there are links of gamma 0
+      EXPECT_EQ(std::memcmp(exact.populations.data(), kept.populations.data(),
+                            exact.populations.size() * sizeof(double)),
+                0);
+      ASSERT_EQ(exact.per_particle.size(), 2u);
+      ASSERT_EQ(kept.per_particle.size(), 2u);
+      EXPECT_EQ(
+          std::memcmp(exact.per_particle.data(), kept.per_particle.data(), 2 * sizeof(LinkLoad)),
+          0);
+    }
 }
