@@ -64,8 +64,8 @@ struct Solids {
     const std::int32_t s = cov.slot[c];
     const double centre[3] = {i + 0.5, j + 0.5, k + 0.5};
     const std::uint32_t b = cov.begin[s];
-    psm_cell<SolidOp>(fi, delta, rho, u, weight, &cov.links[b], cov.begin[s + 1] - b, p, centre,
-                      &loads[b], out);
+    psm_cell<SolidOp>(fi, delta, rho, u, weight, &cov.links[b], &cov.load_of[b],
+                      cov.begin[s + 1] - b, p, centre, loads.data(), out);
   }
 };
 
@@ -243,7 +243,7 @@ bool update(Grid<T>& g, const Kernel<T, Op>& r, const Op& op, const Solids& soli
 template <class T>
 StepResult collide_stream(Grid<T>& g, const UpdateOptions& opt, const Coverage& cov,
                           const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads) {
-  loads.resize(cov.links.size());
+  loads.resize(cov.load_begin.empty() ? 0 : cov.load_begin.back());
   const bool forced = opt.accel[0] != 0.0 || opt.accel[1] != 0.0 || opt.accel[2] != 0.0;
   // One instantiation of the kernels per operator of the registry (and with or without force).
   const bool ok = std::visit(
@@ -281,13 +281,14 @@ void limit_vector_rows(VectorRows limit) {
 void sum_loads(const Coverage& cov, const std::vector<LinkLoad>& loads, std::size_t n_particles,
                std::vector<LinkLoad>& per_particle) {
   per_particle.assign(n_particles, LinkLoad{{0, 0, 0}, {0, 0, 0}});
-  const long n = static_cast<long>(std::min(n_particles, cov.position.size()));
-  // A particle's links in cell order are its links in link order: each sum runs in link
-  // order, whichever thread does it.
+  const long n = static_cast<long>(
+      std::min(n_particles, cov.load_begin.empty() ? 0 : cov.load_begin.size() - 1));
+  // A particle's loads lie in cell order (Coverage::load_of): each sum runs in cell order,
+  // whichever thread does it.
 #pragma omp parallel for schedule(dynamic, 16) if (n > 16)
   for (long p = 0; p < n; ++p) {
     LinkLoad& t = per_particle[p];
-    for (const std::uint32_t l : cov.position[p])
+    for (std::uint32_t l = cov.load_begin[p]; l < cov.load_begin[p + 1]; ++l)
       for (int a = 0; a < 3; ++a) {
         t.force[a] += loads[l].force[a];
         t.torque[a] += loads[l].torque[a];

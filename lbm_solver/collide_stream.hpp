@@ -32,7 +32,8 @@ struct UpdateOptions {
   SolidWeight solid_weight() const { return {tau, weight_is_fraction}; }
 };
 
-// Advances g by one step. loads gets one entry per coverage link (same order).
+// Advances g by one step. loads gets one entry per moving coverage link, particle by particle
+// (Coverage::load_of).
 template <class T>
 StepResult collide_stream(Grid<T>& g, const UpdateOptions& opt, const Coverage& cov,
                           const std::vector<ParticleMotion>& p, std::vector<LinkLoad>& loads);
@@ -43,7 +44,7 @@ StepResult collide_stream(Grid<T>& g, const UpdateOptions& opt, const Coverage& 
 enum class VectorRows { kPortable = 0, kAvx2 = 1, kBest = 2 };
 void limit_vector_rows(VectorRows limit);
 
-// Sums link loads per particle in link order: bit-identical for any thread count. Static
+// Sums link loads per particle in cell order: bit-identical for any thread count. Static
 // solids (particle < 0) feel no force.
 void sum_loads(const Coverage& cov, const std::vector<LinkLoad>& loads, std::size_t n_particles,
                std::vector<LinkLoad>& per_particle);

@@ -290,6 +290,10 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
   auto source = [&](std::size_t s) -> const std::vector<Link>& {
     return s == 0 ? static_links : cov.scratch[s - 1];
   };
+  cov.load_begin.assign(p.size() + 1, 0);
+  for (std::size_t pi = 0; pi < p.size(); ++pi)
+    cov.load_begin[pi + 1] =
+        cov.load_begin[pi] + static_cast<std::uint32_t>(cov.scratch[pi].size());
   cov.count.resize(g.cells);
   cov.slot.resize(g.cells);
   cov.row_has_solid.assign(static_cast<std::size_t>(g.ny) * g.nz, 0);
@@ -335,6 +339,7 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
         block_slots[b + 1] += block_slots[b];
       }
       cov.links.resize(block_links[nt]);
+      cov.load_of.resize(block_links[nt]);
       cov.begin.resize(block_slots[nt] + 1);
       cov.slot_cells.resize(block_slots[nt]);
       cov.begin[block_slots[nt]] = static_cast<std::uint32_t>(block_links[nt]);
@@ -344,9 +349,12 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
     for (std::size_t s = 0; s < sources; ++s) {
       const Link* v = source(s).data();
       std::uint32_t* position = s > 0 ? cov.position[s - 1].data() : nullptr;
+      const std::uint32_t load0 = s > 0 ? cov.load_begin[s - 1] : 0;
+      std::uint32_t* load_of = cov.load_of.data() + link0;
       for (std::size_t n = range[s].first; n < range[s].second; ++n) {
         const std::uint32_t at = count[v[n].cell]++;
         out[at] = v[n];
+        load_of[at] = position ? load0 + static_cast<std::uint32_t>(n) : kNoLoad;
         if (position) position[n] = static_cast<std::uint32_t>(link0 + at);
       }
     }

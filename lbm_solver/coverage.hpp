@@ -35,13 +35,19 @@ struct Coverage {
   std::vector<std::uint8_t> row_has_solid;           // per (j, k) row: any slot in it
   std::vector<std::vector<Link>> scratch;            // per particle, its links in cell order
   std::vector<std::vector<std::uint32_t>> position;  // per particle, where they are in links
-  std::vector<std::uint32_t> count;                  // per cell, for the merge
-  std::vector<std::vector<Link>> fresh;              // per particle, this imprint's links
-  std::vector<std::uint8_t> kept_cells;              // per particle: fresh has scratch's cells
+  // Moving links' loads are kept particle by particle, each particle's in cell order: link l's
+  // at load_of[l] (kNoLoad for a static link), particle i's in [load_begin[i], load_begin[i+1]).
+  std::vector<std::uint32_t> load_of;
+  std::vector<std::uint32_t> load_begin;
+  std::vector<std::uint32_t> count;      // per cell, for the merge
+  std::vector<std::vector<Link>> fresh;  // per particle, this imprint's links
+  std::vector<std::uint8_t> kept_cells;  // per particle: fresh has scratch's cells
   // Set by whoever changes the static links that cover() gets; cover() then merges anew.
   bool statics_changed = true;
   std::size_t static_count = 0;  // static links of the last merge
 };
+
+inline constexpr std::uint32_t kNoLoad = 0xffffffffu;  // Coverage::load_of of a static link
 
 // How far (lattice units) an upright prism's cells reach beyond its base (see cover()).
 inline constexpr double kCoverMargin = 0.25;

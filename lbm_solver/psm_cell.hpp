@@ -110,10 +110,12 @@ inline void set_link_load(const double mom[3], const ParticleMotion& m, const do
   L.torque[2] = r[0] * L.force[1] - r[1] * L.force[0];
 }
 
+// links: the cell's n_links links; load_of: theirs (Coverage::load_of), where their loads go.
 template <SolidOperator Op, class T, class Load>
 inline void psm_cell(const T* fi, const T* delta, T rho, const T u[3], const SolidWeight& weight,
-                     const Link* links, std::size_t n_links, const std::vector<ParticleMotion>& p,
-                     const double centre[3], Load* loads, T* out) {
+                     const Link* links, const std::uint32_t* load_of, std::size_t n_links,
+                     const std::vector<ParticleMotion>& p, const double centre[3], Load* loads,
+                     T* out) {
   double feq_f[kQ];
   if constexpr (Op != SolidOperator::kBounceBackNonEquilibrium)
     PF_UNROLL for (int q = 0; q < kQ; ++q) feq_f[q] = equilibrium(q, rho, u[0], u[1], u[2]);
@@ -125,7 +127,7 @@ inline void psm_cell(const T* fi, const T* delta, T rho, const T u[3], const Sol
   for (std::size_t l = 0; l < n_links; ++l) {
     const bool moving = links[l].particle >= 0;  // a static solid's load goes nowhere
     if (links[l].gamma == 0.0) {
-      if (moving) loads[l] = Load{};
+      if (moving) loads[load_of[l]] = Load{};
       continue;
     }
     double vs[3];
@@ -153,7 +155,7 @@ inline void psm_cell(const T* fi, const T* delta, T rho, const T u[3], const Sol
           for (int a = 0; a < 3; ++a) mom[a] = add_along(mom[a], kE[q][a], omega_s);
       }
     }
-    if (moving) set_link_load(mom, p[links[l].particle], centre, loads[l]);
+    if (moving) set_link_load(mom, p[links[l].particle], centre, loads[load_of[l]]);
   }
 }
 

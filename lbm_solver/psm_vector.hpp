@@ -30,8 +30,8 @@ PF_INLINE void particle_velocity(const ParticleMotion& m, const Simd<double, W> 
 }
 
 // Cells c0 .. c0 + W - 1, lattice coordinates (i0 + l, j, k); fi, delta, rho, u_fluid from their
-// fluid update; out gets their new populations and loads the covered links' loads. Op: the
-// solid operator (psm_cell.hpp).
+// fluid update; out gets their new populations and loads the covered moving links' loads (at
+// Coverage::load_of). Op: the solid operator (psm_cell.hpp).
 template <SolidOperator Op, int W>
 PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delta,
                           Simd<double, W> rho, const Simd<double, W>* u_fluid, std::size_t c0,
@@ -58,7 +58,7 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
       const Link& link = cov.links[first[l] + q];
       gamma_sum[l] += link.gamma;
       n_static[l] += link.particle < 0;
-      if (link.gamma == 0.0 && link.particle >= 0) loads[first[l] + q] = LinkLoad{};
+      if (link.gamma == 0.0 && link.particle >= 0) loads[cov.load_of[first[l] + q]] = LinkLoad{};
     }
     n_moving[l] = n - n_static[l];
     gamma_capped[l] = std::min(1.0, gamma_sum[l]);
@@ -174,7 +174,7 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
       }
       for (int l = 0; l < W; ++l) {
         if (!has[l]) continue;
-        LinkLoad& L = loads[at(l)];
+        LinkLoad& L = loads[cov.load_of[at(l)]];
         for (int a = 0; a < 3; ++a) {
           L.force[a] = fs[a][l];
           L.torque[a] = ts[a][l];
@@ -188,7 +188,7 @@ PF_INLINE void psm_vector(const Simd<double, W>* fi, const Simd<double, W>* delt
       if (!has[l]) continue;
       const double lane_mom[3] = {m[0][l], m[1][l], m[2][l]},
                    c[3] = {i0 + l + 0.5, j + 0.5, k + 0.5};
-      set_link_load(lane_mom, p[cov.links[at(l)].particle], c, loads[at(l)]);
+      set_link_load(lane_mom, p[cov.links[at(l)].particle], c, loads[cov.load_of[at(l)]]);
     }
   }
 }
