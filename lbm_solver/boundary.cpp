@@ -1,6 +1,5 @@
 #include "boundary.hpp"
 
-#include <algorithm>
 #include <tuple>
 #include <type_traits>
 
@@ -51,20 +50,6 @@ Boundaries::Boundaries(const Grid<T>& g, const BoundarySetup& setup) {
               *strongest);
         }
       }
-  registry::for_each<Conditions>([&]<class C, std::size_t I>() {
-    if constexpr (requires { C::kCopies; }) {
-      std::vector<GhostLink> by_dst = links_[I];
-      std::sort(by_dst.begin(), by_dst.end(),
-                [](const GhostLink& a, const GhostLink& b) { return a.dst < b.dst; });
-      for (const GhostLink& l : by_dst) {
-        CopyRun* last = runs_[I].empty() ? nullptr : &runs_[I].back();
-        if (last && l.dst == last->dst + last->n && l.src == last->src + last->n)
-          ++last->n;
-        else
-          runs_[I].push_back({l.dst, l.src, 1});
-      }
-    }
-  });
 }
 
 // Links are independent (see boundary/condition.hpp), so threads share them; below kSerial
@@ -73,17 +58,6 @@ template <class T>
 void Boundaries::apply(Grid<T>& g, double ramp) const {
   constexpr std::size_t kSerial = 4096;
   registry::for_each<Conditions>([&]<class C, std::size_t I>() {
-    if constexpr (requires { C::kCopies; }) {
-      const std::vector<CopyRun>& runs = runs_[I];
-      const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(runs.size());
-#pragma omp parallel for schedule(static) if (links_[I].size() > kSerial)
-      for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const T* src = g.f.data() + runs[i].src;
-        T* dst = g.f.data() + runs[i].dst;
-        for (std::size_t m = 0; m < runs[i].n; ++m) dst[m] = src[m];
-      }
-      return;
-    }
     const std::vector<GhostLink>& links = links_[I];
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(links.size());
     bool ramps = false;

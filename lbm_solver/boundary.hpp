@@ -41,12 +41,6 @@ class Boundaries {
  private:
   // The links of each condition, in registry order.
   std::array<std::vector<GhostLink>, std::tuple_size_v<Conditions>> links_;
-  // Those of the copying conditions (kCopies) as runs: g.f[dst + m] = g.f[src + m], m < n.
-  // A face's ghost row copies a row, so a run replaces up to a row of links (less to read).
-  struct CopyRun {
-    std::size_t dst, src, n;
-  };
-  std::array<std::vector<CopyRun>, std::tuple_size_v<Conditions>> runs_;
 };
 
 }  // namespace porefrac::lbm

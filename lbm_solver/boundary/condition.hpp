@@ -21,8 +21,6 @@
 //                                             the link, once the link's faces are crossed
 //   template <class T> static void apply(Grid<T>& g, const GhostLink& l);
 //                                             fills the ghost population before each update
-//   static constexpr bool kCopies;            (optional) apply is g.f[l.dst] = g.f[l.src]: the
-//                                             links are then applied as runs of copies
 // A link reads interior populations only and writes one ghost population, so the order in
 // which links are applied does not matter.
 #include <cstddef>

@@ -12,7 +12,6 @@ struct Periodic {
   static constexpr const char* kName = "periodic";
   static constexpr std::array<const char*, 0> kKeys{};
   static constexpr int kRank = 0;
-  static constexpr bool kCopies = true;
   static constexpr bool kPaired = true;
 
   template <class Reader>

@@ -11,7 +11,6 @@ namespace porefrac::lbm {
 struct Wall {
   static constexpr const char* kName = "wall";
   static constexpr std::array<const char*, 0> kKeys{};
-  static constexpr bool kCopies = true;
   static constexpr bool kPaired = false;
   static constexpr int kRank = 4;
 
