@@ -12,12 +12,13 @@ namespace names = io::particles;
 ParticleWriter::ParticleWriter(const std::string& dir, std::size_t n)
     : dir_(dir), n_(n), h5_(dir + "/particles.h5") {
   h5_.add(names::kTime, {});
-  for (const char* name : {names::kPosition, names::kVelocity, names::kOmega, names::kHydroForce})
+  for (const char* name :
+       {names::kPosition, names::kVelocity, names::kOmega, names::kHydroForce, names::kHydroTorque})
     h5_.add(name, {n, 3});
   h5_.add(names::kOrientation, {n, 4});
 }
 
-void ParticleWriter::write(double t, const Bodies& b, const std::vector<Vec3>& hydro_force) {
+void ParticleWriter::write(double t, const Bodies& b, const HydroLoads& hydro) {
   std::vector<double> row(4 * n_);
   auto put3 = [&](const char* name, const std::vector<Vec3>& v) {
     for (std::size_t i = 0; i < n_; ++i)
@@ -28,7 +29,8 @@ void ParticleWriter::write(double t, const Bodies& b, const std::vector<Vec3>& h
   put3(names::kPosition, b.x);
   put3(names::kVelocity, b.v);
   put3(names::kOmega, b.omega);
-  put3(names::kHydroForce, hydro_force);
+  put3(names::kHydroForce, hydro.force);
+  put3(names::kHydroTorque, hydro.torque);
   for (std::size_t i = 0; i < n_; ++i) {
     row[4 * i] = b.q[i].w();
     row[4 * i + 1] = b.q[i].x();

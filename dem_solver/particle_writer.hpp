@@ -1,12 +1,13 @@
 #pragma once
-// particles.h5 (time, position, velocity, omega, orientation, hydro_force; SI, time axis
-// first) and its particles.xdmf companion.
+// particles.h5 (time, position, velocity, omega, orientation, hydro_force, hydro_torque; SI,
+// time axis first) and its particles.xdmf companion.
 #include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "body.hpp"
+#include "effects/effect.hpp"
 #include "run/h5_series.hpp"
 
 namespace porefrac::dem {
@@ -14,8 +15,9 @@ namespace porefrac::dem {
 class ParticleWriter {
  public:
   ParticleWriter(const std::string& dir, std::size_t n_particles);
-  // hydro_force: the hydrodynamic force applied over the step that ended at time t.
-  void write(double t, const Bodies& b, const std::vector<Vec3>& hydro_force);
+  // hydro: the hydrodynamic force and torque (about the centre of mass) applied over the step
+  // that ended at time t.
+  void write(double t, const Bodies& b, const HydroLoads& hydro);
   // Brings particles.xdmf up to date (also done at most every few seconds while writing).
   void write_xdmf();
   // Checkpoint: the rows of particles.h5 so far; load writes them again into the new file.

@@ -125,7 +125,7 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
                       sm.body, sm.edges);
   }
   ParticleWriter writer(options.out, bodies.size());
-  if (options.resume.empty()) writer.write(0.0, bodies, model.hydro.force);
+  if (options.resume.empty()) writer.write(0.0, bodies, model.hydro);
 
   const std::int8_t exchange =
       (coupled ? porefrac::shapes_t::LOADS : 0) | (bonded ? porefrac::shapes_t::BONDS : 0);
@@ -145,7 +145,7 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
       if (cmd.command == porefrac::step_t::CHECKPOINT)
         save_state(options.out, n, options.scene_id, model, writer, broken, total_breaks);
       if (cmd.command == porefrac::step_t::FINISH) {
-        if (n % scene.run.output_every != 0) writer.write(cmd.time, bodies, model.hydro.force);
+        if (n % scene.run.output_every != 0) writer.write(cmd.time, bodies, model.hydro);
         writer.write_xdmf();
         std::cout << "solid: " << total_breaks << " bonds broke\n";
         for (const auto& e : model.effects)
@@ -164,7 +164,7 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
           !where.empty())
         session.blowup(n, where);
       if ((n + 1) % scene.run.output_every == 0)
-        writer.write(cmd.time + dt, bodies, model.hydro.force);
+        writer.write(cmd.time + dt, bodies, model.hydro);
       broken.clear();
       const auto events = std::move(model.bonds.events);
       model.bonds.events.clear();

@@ -82,6 +82,13 @@ add_test(NAME interior_fluid_added_mass
                  ${PROJECT_BINARY_DIR}/test_runs/added_mass)
 set_tests_properties(interior_fluid_added_mass PROPERTIES LABELS integration TIMEOUT 240
                      ENVIRONMENT PF_BUILD=${PROJECT_BINARY_DIR})
+# The rotary analogue: a sphere turning back and forth, its torque against the unsteady Stokes
+# solution, with and without the interior-fluid correction (about 15 s).
+add_test(NAME interior_fluid_rotational_inertia
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch/rotational_inertia.py
+                 ${PROJECT_BINARY_DIR}/test_runs/rotational_inertia)
+set_tests_properties(interior_fluid_rotational_inertia PROPERTIES LABELS integration TIMEOUT 240
+                     ENVIRONMENT PF_BUILD=${PROJECT_BINARY_DIR})
 # The start of a settling sphere against the Basset-Boussinesq-Oseen equation, with and without
 # the interior-fluid correction (about 20 s).
 add_test(NAME settling_start_bbo

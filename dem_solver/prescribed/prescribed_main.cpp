@@ -1,7 +1,7 @@
 // porefrac_prescribed: a solid solver whose particles follow the scene's [solid.motion]
-// (fixed, constant velocity, or oscillation) instead of Newton's laws. It records the
-// hydrodynamic loads the fluid reports, for drag and flow-past-body studies, and proves that
-// the solid role can be replaced: it speaks messages/PROTOCOL.md and nothing else.
+// (fixed, constant velocity, or oscillation in place and angle) instead of Newton's laws. It
+// records the hydrodynamic loads the fluid reports, for drag and flow-past-body studies, and proves
+// that the solid role can be replaced: it speaks messages/PROTOCOL.md and nothing else.
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -30,7 +30,7 @@ struct Path {
   // Positions, velocities and orientations at time t.
   void place(double t, Bodies& b) const {
     const double w = 2.0 * std::numbers::pi * motion.frequency;
-    const Vec3 amp(motion.amplitude.data());
+    const Vec3 amp(motion.amplitude.data()), turn(motion.angular_amplitude.data());
     for (std::size_t i = 0; i < b.size(); ++i) {
       if (motion.kind == "fixed") {
         b.x[i] = start.x[i];
@@ -45,7 +45,11 @@ struct Path {
       } else {  // oscillation
         b.x[i] = start.x[i] + amp * std::sin(w * t);
         b.v[i] = amp * (w * std::cos(w * t));
-        b.omega[i].setZero();
+        b.omega[i] = turn * (w * std::cos(w * t));
+        const double angle = turn.norm() * std::sin(w * t);
+        b.q[i] = turn.norm() > 0.0
+                     ? dem::Quat(Eigen::AngleAxisd(angle, turn.normalized())) * start.q[i]
+                     : start.q[i];
       }
     }
   }
@@ -73,7 +77,8 @@ int run(const Path& path, const process::ProcessOptions& options) {
   if (coupled) ep.listen<porefrac::hydro_t>(ch::kHydro);
   Bodies bodies = path.start;
   path.place(0.0, bodies);
-  std::vector<Vec3> hydro(bodies.size(), Vec3::Zero());
+  dem::HydroLoads hydro{std::vector<Vec3>(bodies.size(), Vec3::Zero()),
+                        std::vector<Vec3>(bodies.size(), Vec3::Zero())};
   dem::ParticleWriter writer(options.out, bodies.size());
   writer.write(0.0, bodies, hydro);
   std::cout << "solid: " << bodies.size() << " particles on a prescribed path (" << path.motion.kind
@@ -94,11 +99,15 @@ int run(const Path& path, const process::ProcessOptions& options) {
     ep.publish(ch::kKinematics, dem::make_kinematics(ep.run_id(), n, bodies, {}));
     if (coupled) {
       const auto h = session.await<porefrac::hydro_t>(ch::kHydro, n);
-      for (std::size_t i = 0; i < bodies.size(); ++i) hydro[i] = Vec3(h.force[i].data());
+      for (std::size_t i = 0; i < bodies.size(); ++i) {
+        hydro.force[i] = Vec3(h.force[i].data());
+        hydro.torque[i] = Vec3(h.torque[i].data());
+      }
     }
     path.place(cmd.time + dt, bodies);
     if ((n + 1) % scene.run.output_every == 0) writer.write(cmd.time + dt, bodies, hydro);
-    session.done(n, transport::checksum_bytes(hydro.data(), hydro.size() * sizeof(Vec3)));
+    session.done(n,
+                 transport::checksum_bytes(hydro.force.data(), hydro.force.size() * sizeof(Vec3)));
   }
 }
 

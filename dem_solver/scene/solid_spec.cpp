@@ -63,6 +63,7 @@ static MotionSpec read_motion(const TableReader& m) {
   s.kind = m.string("kind");
   if (s.kind == "oscillation") {
     s.amplitude = m.vec3("amplitude");
+    s.angular_amplitude = m.vec3("angular_amplitude", {0.0, 0.0, 0.0});
     s.frequency = m.positive("frequency");
   } else if (s.kind != "fixed" && s.kind != "velocity") {
     m.fail("kind", "'" + s.kind + "' is not fixed, velocity or oscillation");

@@ -58,7 +58,9 @@ struct SampleSpec : ParticleCommon {
 struct MotionSpec {
   std::string kind;         // empty (the DEM computes the motion), fixed, velocity, oscillation
   scene::Vec3 amplitude{};  // oscillation: x = x0 + A sin(2 pi f t), m
-  double frequency = 0.0;   // oscillation, Hz
+  // oscillation: rotated by |Theta| sin(2 pi f t) about the fixed axis Theta / |Theta|, rad
+  scene::Vec3 angular_amplitude{};
+  double frequency = 0.0;  // oscillation, Hz
 };
 
 struct SolidSpec {

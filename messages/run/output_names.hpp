@@ -9,6 +9,7 @@ inline constexpr const char* kPosition = "position";
 inline constexpr const char* kVelocity = "velocity";
 inline constexpr const char* kOmega = "omega";
 inline constexpr const char* kHydroForce = "hydro_force";
+inline constexpr const char* kHydroTorque = "hydro_torque";
 inline constexpr const char* kOrientation = "orientation";  // T x P x 4 (w, x, y, z)
 }  // namespace particles
 

@@ -57,7 +57,8 @@ void write_particles_xdmf(const std::string& path, const std::string& h5_name,
       << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_particles << "\"/>\n"
       << "<Geometry GeometryType=\"XYZ\">\n"
       << slab(h5_name, particles::kPosition, t, nt, n_particles, 3) << "</Geometry>\n";
-    for (const char* a : {particles::kVelocity, particles::kOmega, particles::kHydroForce})
+    for (const char* a :
+         {particles::kVelocity, particles::kOmega, particles::kHydroForce, particles::kHydroTorque})
       x << "<Attribute Name=\"" << a << "\" AttributeType=\"Vector\" Center=\"Node\">\n"
         << slab(h5_name, a, t, nt, n_particles, 3) << "</Attribute>\n";
     x << "<Attribute Name=\"" << particles::kOrientation

@@ -126,12 +126,14 @@ TEST(Xdmf, ParticlesNameEveryDatasetWithItsShapeAndTime) {
   {
     io::H5Series h5(dir.file("particles.h5"));
     h5.add("time", {});
-    for (const char* s : {"position", "velocity", "omega", "hydro_force"}) h5.add(s, {np, 3});
+    for (const char* s : {"position", "velocity", "omega", "hydro_force", "hydro_torque"})
+      h5.add(s, {np, 3});
     h5.add("orientation", {np, 4});
     std::vector<double> row(4 * np, 0.5);
     for (double t : times) {
       h5.append("time", &t);
-      for (const char* s : {"position", "velocity", "omega", "hydro_force", "orientation"})
+      for (const char* s :
+           {"position", "velocity", "omega", "hydro_force", "hydro_torque", "orientation"})
         h5.append(s, row.data());
     }
   }
@@ -150,7 +152,7 @@ TEST(Xdmf, ParticlesNameEveryDatasetWithItsShapeAndTime) {
     std::vector<std::pair<std::string, const Element*>> uses = {
         {"position", g.children_named("Geometry").at(0)}};
     for (const Element* a : g.children_named("Attribute")) uses.emplace_back(a->attr("Name"), a);
-    ASSERT_EQ(uses.size(), 5u);
+    ASSERT_EQ(uses.size(), 6u);
     for (const auto& [set, holder] : uses) {
       const Element& slab = *holder->children.at(0);
       EXPECT_EQ(numbers(slab.children.at(0)->text).at(0), t) << set;

@@ -32,35 +32,46 @@ def run(out, scene):
         sys.exit(f"added_mass: {scene} failed: {r.stderr.strip()[-400:]}")
 
 
-def fit(out):
+def run_both(out, scene):
+    """Runs the scene as shipped (correction on) into OUT/corrected and with it off into
+    OUT/uncorrected."""
+    os.makedirs(out, exist_ok=True)
+    off = os.path.join(out, "uncorrected.toml")
+    with open(scene) as f:
+        text = f.read()
+    assert "interior_fluid_correction = true" in text
+    with open(off, "w") as f:
+        f.write(text.replace("interior_fluid_correction = true", "interior_fluid_correction = false"))
+    run(os.path.join(out, "corrected"), scene)
+    run(os.path.join(out, "uncorrected"), off)
+
+
+def fit_oscillation(out, dataset, component, w, inertia, rate):
+    """Least-squares (C, D, relative residual) of the load over the last two periods as
+    -C inertia rate'(t) - D rate(t), rate(t) = rate cos(w t)."""
     with h5py.File(os.path.join(out, "particles.h5"), "r") as f:
-        t, force = f["time"][:], f["hydro_force"][:, 0, 0]
+        t, load = f["time"][:], f[dataset][:, 0, component]
     dt = t[1] - t[0]
     # Row k holds the load of the step that ended at t_k; the mean of two rows removes the
     # period-two oscillation of covered cells and belongs to t_k - 1.5 dt.
-    mean, tm = 0.5 * (force[2:] + force[1:-1]), t[2:] - 1.5 * dt
-    sel = tm > tm[-1] - 2 * 2 * math.pi / W
-    v, a = A * W * np.cos(W * tm[sel]), -A * W * W * np.sin(W * tm[sel])
-    volume = 4.0 / 3.0 * math.pi * R**3
-    m = np.column_stack([-RHO * volume * a, -v])
+    mean, tm = 0.5 * (load[2:] + load[1:-1]), t[2:] - 1.5 * dt
+    sel = tm > tm[-1] - 2 * 2 * math.pi / w
+    v, a = rate * np.cos(w * tm[sel]), -rate * w * np.sin(w * tm[sel])
+    m = np.column_stack([-inertia * a, -v])
     (c, d), *_ = np.linalg.lstsq(m, mean[sel], rcond=None)
     residual = np.sqrt(np.mean((mean[sel] - m @ [c, d]) ** 2) / np.mean(mean[sel] ** 2))
     return c, d, residual
+
+
+def fit(out):
+    return fit_oscillation(out, "hydro_force", 0, W, RHO * 4.0 / 3.0 * math.pi * R**3, A * W)
 
 
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
-    os.makedirs(out, exist_ok=True)
-    off = os.path.join(out, "uncorrected.toml")
-    with open(SCENE) as f:
-        text = f.read()
-    assert "interior_fluid_correction = true" in text
-    with open(off, "w") as f:
-        f.write(text.replace("interior_fluid_correction = true", "interior_fluid_correction = false"))
-    run(os.path.join(out, "corrected"), SCENE)
-    run(os.path.join(out, "uncorrected"), off)
+    run_both(out, SCENE)
     delta = math.sqrt(2 * NU / W)
     c_ref, d_ref = 0.5 + 9 * delta / (4 * R), 6 * math.pi * RHO * NU * R * (1 + R / delta)
     ok = True
