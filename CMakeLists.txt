@@ -25,6 +25,7 @@ add_subdirectory(messages)
 add_subdirectory(coupler)
 add_subdirectory(dem_solver)
 add_subdirectory(lbm_solver)
+add_subdirectory(checks)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -6,8 +6,10 @@
   accuracy_cost.py report RESULTS.tsv OUT_DIR  write accuracy_cost.{csv,md,png}
 
 KIND is "umax" (largest settling speed of the sphere, m/s), "re" (terminal Reynolds number of
-the Strack & Cook sphere) or "kiss" (kissing time of the two spheres). RESULTS.tsv has one line per run: benchmark, setting, status, wall_s,
-simulated_s, value, reason.
+the Strack & Cook sphere), "kiss" (kissing time of the two spheres) or "step" (wall s per
+simulated s of the coupled steps, start-up left out). RESULTS.tsv has one line per run:
+benchmark, setting, status, wall_s, simulated_s, value, reason. The report also reads
+OUT_DIR/channels.csv (porefrac_channel_accuracy) when it is there.
 """
 import csv
 import math
@@ -67,6 +69,123 @@ def kissing_time(run_dir, radius=0.83e-3, gap=0.05):
     return float(t[close.argmax()]) if close.any() else math.nan
 
 
+def step_cost(run_dir):
+    """Wall s per simulated s of the coupled steps: the fluid's compute and wait per step (the
+    coupled step's length, start-up left out) over dt."""
+    import json
+    with open(f"{run_dir}/summary.json") as f:
+        s = json.load(f)
+    fluid = s["processes"]["fluid"]
+    return (fluid["compute_s"] + fluid["wait_s"]) / s["steps_completed"] / s["dt"]
+
+
+def read_channels(path):
+    """Rows of porefrac_channel_accuracy's CSV; [] when the file is missing."""
+    try:
+        with open(path) as f:
+            return list(csv.DictReader(f))
+    except FileNotFoundError:
+        return []
+
+
+def channel_table(channels):
+    """{(collision, tau): {w: worst |error| over the face offsets}} of the open channels."""
+    worst = {}
+    for r in channels:
+        if r["kind"] != "open":
+            continue
+        cell = worst.setdefault((r["collision"], float(r["tau"])), {})
+        w = int(r["size"])
+        cell[w] = max(cell.get(w, 0.0), abs(float(r["error"])))
+    return worst
+
+
+def smallest_width(errors, target):
+    """The fewest cells across from which every wider channel keeps within target (None)."""
+    ok = None
+    for w in sorted(errors, reverse=True):
+        if errors[w] > target:
+            break
+        ok = w
+    return ok
+
+
+def hydrofrac_cost(rows, w):
+    """Wall s per simulated ms of the seed's scene at w cells across a channel: measured,
+    interpolated in log-log between the measured widths around it, or scaled as w^5 (cells as
+    w^3, steps as w^2 at fixed tau) from the nearest measured width."""
+    measured = {int(r["setting"][1:]): r["value"] / 1000 for r in rows
+                if r["benchmark"] == "hydrofrac" and r["status"] == "ok"}
+    if not measured:
+        return math.nan, ""
+    if w in measured:
+        return measured[w], "measured"
+    below = [m for m in measured if m < w]
+    above = [m for m in measured if m > w]
+    if below and above:
+        lo, hi = max(below), min(above)
+        s = math.log(w / lo) / math.log(hi / lo)
+        return measured[lo] * (measured[hi] / measured[lo]) ** s, f"interpolated, w = {lo}, {hi}"
+    near = min(measured, key=lambda m: abs(m - w))
+    return measured[near] * (w / near) ** 5, f"scaled from w = {near}"
+
+
+def write_choices(f, rows, channels):
+    """The cheapest setting for each target accuracy (10, 5, 1 %)."""
+    targets = (10.0, 5.0, 1.0)
+    f.write("\n### Cheapest setting per target\n\n")
+    f.write("Settling sphere (ten Cate E3, against the measurement):\n\n")
+    f.write("| target | setting | error % | wall s per simulated s |\n|---|---|---|---|\n")
+    for t in targets:
+        ok = [r for r in rows if r["benchmark"] == "ten_cate" and r["error_pct"] <= t]
+        best = min(ok, key=lambda r: r["cost_per_sim_s"]) if ok else None
+        f.write(f"| {t:g} % | {best['setting']} | {best['error_pct']:.2f} | "
+                f"{best['cost_per_sim_s']:.1f} |\n" if best else f"| {t:g} % | none measured | | |\n")
+    worst = channel_table(channels)
+    if not worst:
+        return
+    f.write("\nHydrofracturing channels at the seed's tau = 0.55 (open-channel flux against the "
+            "cubic law, worst over the face offsets; cost of the seed's scene at that "
+            "resolution):\n\n")
+    f.write("| target | collision | cells across | worst error % | wall s per simulated ms |\n")
+    f.write("|---|---|---|---|---|\n")
+    for t in targets:
+        for (coll, tau), errs in sorted(worst.items()):
+            if abs(tau - 0.55) > 1e-9:
+                continue
+            w = smallest_width(errs, t / 100)
+            if w is None:
+                f.write(f"| {t:g} % | {coll} | none up to {max(errs)} | | |\n")
+                continue
+            cost, how = hydrofrac_cost(rows, w)
+            f.write(f"| {t:g} % | {coll} | {w} | {100 * errs[w]:.1f} | "
+                    f"{cost:.0f} ({how}) |\n" if how else f"| {t:g} % | {coll} | {w} | "
+                    f"{100 * errs[w]:.1f} | |\n")
+
+
+def write_channels(f, channels):
+    worst = channel_table(channels)
+    if not worst:
+        return
+    widths = sorted({w for errs in worst.values() for w in errs})
+    f.write("\n### Hydrofracturing channels\n\nOpen channel between two fixed grains, "
+            "worst |flux / cubic law - 1| over faces 0, 0.25 and 0.5 cells off the cell "
+            "faces, in %:\n\n")
+    f.write("| collision | tau | " + " | ".join(f"w = {w}" for w in widths) + " |\n")
+    f.write("|---|---|" + "---|" * len(widths) + "\n")
+    for (coll, tau), errs in sorted(worst.items()):
+        f.write(f"| {coll} | {tau:.2f} | " +
+                " | ".join(f"{100 * errs[w]:.1f}" if w in errs else "" for w in widths) + " |\n")
+    net = [r for r in channels if r["kind"] == "network"]
+    if net:
+        f.write("\nIntact sample of fixed grains (60 x 40 cells, channels 4 cells wide) against "
+                "its Kirchhoff network of Brinkman slots, flow / network - 1 in %:\n\n")
+        f.write("| collision | tau | channel gamma | error % |\n|---|---|---|---|\n")
+        for r in net:
+            f.write(f"| {r['collision']} | {float(r['tau']):.2f} | {r['size']} | "
+                    f"{100 * float(r['error']):+.1f} |\n")
+
+
 def read_results(path):
     rows = []
     with open(path) as f:
@@ -107,6 +226,8 @@ def report(results, out_dir):
         r["reference"] = ref
         r["error_pct"] = abs(r["value"] - ref) / abs(ref) * 100 if ok else math.nan
         r["cost_per_sim_s"] = r["wall_s"] / r["simulated_s"] if ok else math.nan
+        if r["benchmark"] == "hydrofrac" and ok:  # its value is the cost, start-up left out
+            r["cost_per_sim_s"] = r["value"]
     fields = ["benchmark", "setting", "status", "value", "reference", "error_pct", "wall_s",
               "cost_per_sim_s", "reason"]
     with open(f"{out_dir}/accuracy_cost.csv", "w", newline="") as f:
@@ -117,12 +238,18 @@ def report(results, out_dir):
         f.write("| benchmark | setting | status | value | error % | wall s | wall s per simulated s |\n")
         f.write("|---|---|---|---|---|---|---|\n")
         for r in rows:
-            if r["status"] == "ok":
+            if r["status"] == "ok" and r["benchmark"] == "hydrofrac":
+                f.write(f"| {r['benchmark']} | {r['setting']} | ok | | | {r['wall_s']:.1f} | "
+                        f"{r['cost_per_sim_s']:.0f} |\n")
+            elif r["status"] == "ok":
                 f.write(f"| {r['benchmark']} | {r['setting']} | ok | {r['value']:.4g} | "
                         f"{r['error_pct']:.2f} | {r['wall_s']:.1f} | {r['cost_per_sim_s']:.1f} |\n")
             else:
                 f.write(f"| {r['benchmark']} | {r['setting']} | {r['status']}: {r['reason']} "
                         f"| | | {r['wall_s']:.1f} | |\n")
+        channels = read_channels(f"{out_dir}/channels.csv")
+        write_channels(f, channels)
+        write_choices(f, rows, channels)
     plot(rows, f"{out_dir}/accuracy_cost.png")
 
 
@@ -159,7 +286,8 @@ if __name__ == "__main__":
         variant(sys.argv[2], sys.argv[3], sys.argv[4:])
     elif cmd == "measure":
         kind, run_dir = sys.argv[2], sys.argv[3]
-        measure = {"umax": largest_speed, "re": terminal_re, "kiss": kissing_time}[kind]
+        measure = {"umax": largest_speed, "re": terminal_re, "kiss": kissing_time,
+                   "step": step_cost}[kind]
         print(f"{measure(run_dir):.6g}")
     elif cmd == "report":
         report(sys.argv[2], sys.argv[3])

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # What accuracy costs in time: runs the sedimentation benchmarks (launch/scenes/ten_cate.toml,
 # dkt.toml) over lattice resolution, solid-fraction sampling depth, BGK vs TRT, single vs double
-# precision and DEM substeps, and writes accuracy_cost.{csv,md,png} (error against the reference,
-# wall time, wall time per simulated second, Pareto front) into the output folder.
-#   usage: launch/accuracy_cost.sh [--out DIR] [--quick]   (about 10 min on 2 cores; --quick 1 min)
+# precision, DEM substeps, the solid weight and operator, and the hydrofracturing scene's
+# channels (porefrac_channel_accuracy: open-channel flux against the cubic law, an intact
+# sample against its Kirchhoff network) with the seed's scene's cost per simulated ms at three
+# resolutions; writes accuracy_cost.{csv,md,png} and channels.csv (error against the reference,
+# wall time, wall time per simulated second, Pareto front, the cheapest setting per target
+# accuracy) into the output folder.
+#   usage: launch/accuracy_cost.sh [--out DIR] [--quick]   (about 15 min on 2 cores; --quick 1 min)
 # A setting that fails (an unstable combination) is reported with the reason from its logs; the
 # sweep goes on.
 set -uo pipefail
@@ -15,7 +19,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="${2:?--out needs a value}"; shift 2 ;;
     --quick) quick=1; shift ;;
-    -h|--help) sed -n 2,8p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
     *) echo "accuracy_cost.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -41,6 +45,9 @@ settings=(
   "d9 trt 0.1875|ten_cate|ten_cate.toml|fluid.lattice.trt_magic=0.1875"
   "d9 uncorrected|ten_cate|ten_cate.toml|fluid.lattice.interior_fluid_correction=false"
   "d9 substeps16|ten_cate|ten_cate.toml|solid.substeps=16"
+  "d9 weight fraction|ten_cate|ten_cate.toml|fluid.lattice.solid_weight=\"fraction\""
+  "d9 operator nt|ten_cate|ten_cate.toml|fluid.lattice.solid_operator=\"noble_torczynski\""
+  "d9 operator superposition|ten_cate|ten_cate.toml|fluid.lattice.solid_operator=\"superposition\""
   "d12|ten_cate|ten_cate.toml|run.dt=4.43351e-4 fluid.lattice.dx=1.25e-3"
   "d15|ten_cate|ten_cate.toml|run.dt=2.83745e-4 fluid.lattice.dx=1.0e-3"
   "d8 trt|dkt|dkt.toml|"
@@ -50,6 +57,11 @@ settings=(
   "d8 substeps40|dkt|dkt.toml|solid.substeps=40"
   "d8 raw force|dkt|dkt.toml|fluid.lattice.average_force=false"
   "reference d12 trt|dkt|dkt.toml|$DKT_D12"
+  # The seed's scene at 3, 6 (its own) and 12 cells across a channel (dx must divide the
+  # sample's 4.8 mm, 160 and 200 mm), 120 steps each, tau fixed (dt as dx^2).
+  "w3|hydrofrac|hydrofrac.toml|fluid.lattice.dx=8.0e-4 run.dt=5.32e-6 run.duration=6.384e-4 solid.substeps=16"
+  "w6|hydrofrac|hydrofrac.toml|run.duration=1.596e-4"
+  "w12|hydrofrac|hydrofrac.toml|fluid.lattice.dx=2.0e-4 run.dt=3.325e-7 run.duration=3.99e-5"
 )
 if [ "$quick" -eq 1 ]; then
   settings=("${settings[0]}" "${settings[1]}" "${settings[2]}" "${settings[3]}" "${settings[4]}")
@@ -78,7 +90,7 @@ for entry in "${settings[@]}"; do
   wall=$(echo "$(date +%s.%N) - $t0" | bc)
   sim=$(grep -m1 -E '^duration' "$scene" | sed 's/[^=]*= *\([0-9.eE+-]*\).*/\1/')
   value="" why="" status=ok
-  kind=umax; [ "$bench" = dkt ] && kind=kiss
+  kind=umax; [ "$bench" = dkt ] && kind=kiss; [ "$bench" = hydrofrac ] && kind=step
   if [ $rc -eq 0 ]; then
     value="$("$PY" "$helper" measure "$kind" "$dir" 2>>"$log")" || { status=failed; why="measurement failed"; }
   else
@@ -90,5 +102,8 @@ for entry in "${settings[@]}"; do
     "$why" >>"$results"
   echo "accuracy_cost: $bench / $name: $status ${value:+value $value }(${wall%.*} s)" >&2
 done
+echo "accuracy_cost: channels (porefrac_channel_accuracy) ..." >&2
+channel_args=(); [ "$quick" -eq 1 ] && channel_args=(--quick)
+"$PF_BUILD/checks/porefrac_channel_accuracy" "${channel_args[@]}" >"$out/channels.csv" || exit 1
 "$PY" "$helper" report "$results" "$out" || exit 1
-echo "accuracy_cost: wrote $out/accuracy_cost.csv, accuracy_cost.md, accuracy_cost.png" >&2
+echo "accuracy_cost: wrote $out/accuracy_cost.csv, accuracy_cost.md, accuracy_cost.png, channels.csv" >&2

@@ -36,7 +36,8 @@ add_executable(integration_tests integration/run_helpers.cpp integration/run_tes
                integration/hydrofrac_test.cpp integration/channel_network_test.cpp
                integration/hydrofrac_physics_test.cpp
                integration/swap_test.cpp)
-target_link_libraries(integration_tests PRIVATE porefrac_lbm_lib porefrac_dem_lib GTest::gtest_main)
+target_link_libraries(integration_tests PRIVATE porefrac_checks porefrac_lbm_lib porefrac_dem_lib
+                      GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE PF_ROOT="${PROJECT_SOURCE_DIR}"
                            PF_BUILD="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(integration_tests PROPERTIES LABELS integration TIMEOUT 180)

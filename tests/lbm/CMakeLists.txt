@@ -11,7 +11,7 @@ add_executable(lbm_tests
   open_channel_test.cpp
   pressure_load_test.cpp
   mass_balance_test.cpp)
-target_link_libraries(lbm_tests PRIVATE porefrac_lbm_lib GTest::gtest_main)
+target_link_libraries(lbm_tests PRIVATE porefrac_checks porefrac_lbm_lib GTest::gtest_main)
 target_compile_definitions(lbm_tests PRIVATE PF_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 # Idle OpenMP threads must sleep, not spin: tests share two cores with other tests.
 gtest_discover_tests(lbm_tests TEST_FILTER -*.Long*

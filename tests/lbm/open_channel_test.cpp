@@ -1,75 +1,26 @@
 // Flow in the open channel (a broken bond) between two fixed polyhedral grains imprinted by the
 // partially saturated method, against the plane Poiseuille (cubic-law) flux per unit depth
-// q = g w^3 / (12 nu) of a slot of width w driven by the acceleration g (lattice units).
+// q = g w^3 / (12 nu) of a slot of width w driven by the acceleration g (lattice units);
+// checks/channel_flux.hpp runs the channel and says what the flux sums.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "boundary.hpp"
+#include "channel_flux.hpp"
 #include "collide_stream.hpp"
 #include "coverage.hpp"
 #include "fields.hpp"
-#include "flow_helpers.hpp"
 
 using namespace porefrac::lbm;
-using namespace porefrac::lbm::test;
 
 namespace {
 
-struct ChannelFlow {
-  double q;             // volumetric flux per unit depth (z), see channel_flow
-  double q_unweighted;  // sum of u_x over the cells of solid fraction < 1, for comparison
-  double q_exact;       // g w^3 / (12 nu) for the geometric width
-  double g, nu;
-  double gamma_lo, gamma_hi;  // sampled solid fractions of the cells the faces cut
-  double w_eff() const { return std::cbrt(12.0 * nu * q / g); }
-};
+using ChannelFlow = porefrac::checks::ChannelFlux;
 
-// Two fixed grains, cores only (radius 0): boxes much larger than the lattice, the lower one
-// below y = y0, the upper one above y = y0 + w. The lattice is periodic in x (flow) and z, so
-// the flow is plane Poiseuille; beyond the grains in y sit no-slip walls, which only the
-// fully solid cells see.
 ChannelFlow channel_flow(Collision c, double tau, double y0, double w, int depth = 2) {
-  const int nx = 2, nz = 1;
-  const int ny = static_cast<int>(std::ceil(y0 + w)) + 2;
-  const double nu = (tau - 0.5) / 3.0, umax = 0.01;
-  ModelSetup s = driven_channel(nx, ny, nz, tau, c, umax, w);
-  s.sampling_depth = depth;
-  const double big = 20.0;  // half extent of the grains, far beyond the lattice
-  const ConvexPolyhedron core = box_polyhedron(big, big, big);
-  std::vector<ParticleMotion> grains{
-      ParticleMotion{
-          {nx / 2.0, y0 - big, nz / 2.0}, {0, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core},
-      ParticleMotion{
-          {nx / 2.0, y0 + w + big, nz / 2.0}, {0, 0, 0}, {0, 0, 0}, 0.0, {1, 0, 0, 0}, &core}};
-  auto m = make_model(s);
-  m->set_particles(grains);
-  const FluidFields f = run_to_steady(*m, s, 400000, 1e-11, 500, grains.size());
-  // What is summed, and why it is the volumetric flux. The steady flow is uniform in x, so the
-  // mass crossing a plane x = const in one step is the x-momentum sum_i f_i e_ix of the
-  // post-collision populations of one column of cells (those bounced back by the y walls
-  // return to their cell without crossing it; counting them once out and once back gives
-  // the time-centred momentum below). In a cell of solid fraction gamma at rest with pre-collision
-  // momentum m and force density F = rho g, the PSM update (psm_cell.hpp) gives the
-  // post-collision momentum m' = m + (1 - B) F - 2 B m, since the fluid collision adds F and
-  // the solid term sum_i Omega^s_i e_i = -2 m. The time-centred momentum is therefore
-  // (m + m') / 2 = (1 - B) (m + F / 2) = (1 - B) rho u, u = (m + F / 2) / rho being the cell
-  // velocity fields() reports. So the flux per unit depth is q = sum_j (1 - B_j) u_x(j) with
-  // rho = 1 (to O(u^2)). Open cells (B = 0) count fully, fully covered cells (B = 1) not at
-  // all; when the grain faces lie on cell faces this is the sum of u_x over the w channel
-  // cells. Partial cells contribute their (1 - B) share.
-  ChannelFlow r{0.0, 0.0, 0.0, s.update.accel[0], nu, 0.0, 0.0};
-  for (int j = 0; j < ny; ++j) {
-    const double gamma = f.solid_fraction[j * nx];
-    const double u = u_at(f, s, 0, j, 0, 0);
-    r.q += (1.0 - psm_weight(gamma, tau)) * u;
-    if (gamma < 1.0) r.q_unweighted += u;
-  }
-  r.q_exact = r.g * w * w * w / (12.0 * nu);
-  r.gamma_lo = f.solid_fraction[static_cast<int>(std::floor(y0)) * nx];
-  r.gamma_hi = f.solid_fraction[static_cast<int>(std::floor(y0 + w)) * nx];
-  return r;
+  return porefrac::checks::open_channel_flux(c, tau, y0, w, depth);
 }
 
 }  // namespace
