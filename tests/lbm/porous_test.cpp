@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flow_helpers.hpp"
@@ -116,27 +118,38 @@ TEST(Porous, LongSphereArrayPermeabilityMatchesZickHomsyAcrossTau) {
 // Convergence with the sphere's radius (TRT magic 0.11, tau = 1): the error is
 // e(a) = E + A/a + B/a^2, first order at large a (A > 0: the partly covered cells put the
 // surface a fixed fraction of a cell outside the nominal one) with a second-order term of the
-// other sign that cancels it near a = 8. Fitted to a = 7.8, 10.9 and 15.8 cells, the limit E is
-// Zick & Homsy's value within 0.5 % (measured +0.02 % at c = 0.125 and 0.343; A = 0.24 and
-// 0.58 cells).
+// other sign that cancels it near a = 8. The limit E fitted through a = 7.8, 10.9 and 15.8
+// cells is this code's own (Richardson) estimate; the same fit through the three finest radii
+// (10.9, 15.8 and 21.7) is a second one, and their difference its uncertainty. Zick & Homsy's
+// value must lie within 0.5 % of the first (measured +0.02 % at c = 0.125 and 0.343; A = 0.24
+// and 0.58 cells), and the two estimates within 0.5 % of each other.
 TEST(Porous, LongSphereArrayPermeabilityConvergesToZickHomsy) {
   const auto table = zick_homsy();
+  // E and A of e = E + A x + B x^2 in x = 1/a through three points (Newton's divided
+  // differences): E = p(0), A = p'(0).
+  auto fit = [](const double* a, const double* e) {
+    const double x[3] = {1.0 / a[0], 1.0 / a[1], 1.0 / a[2]};
+    const double d01 = (e[1] - e[0]) / (x[1] - x[0]), d12 = (e[2] - e[1]) / (x[2] - x[1]);
+    const double d012 = (d12 - d01) / (x[2] - x[0]);
+    return std::pair{e[0] - d01 * x[0] + d012 * x[0] * x[1], d01 - d012 * (x[0] + x[1])};
+  };
   for (double c : {0.125, 0.343}) {
     std::vector<double> a_cells, err;
-    for (double a_max : {8.0, 11.0, 16.0}) {
+    for (double a_max : {8.0, 11.0, 16.0, 22.0}) {
       const double f = std::cbrt(3.0 * c / (4.0 * std::numbers::pi));
       a_cells.push_back(std::floor(a_max / f) * f);
       err.push_back(array_permeability_ratio(c, 1.0, Trt{0.11}, table.at(c), a_max) - 1.0);
     }
-    // e = E + A x + B x^2 in x = 1/a through the three points (Newton's divided differences):
-    // E = p(0), A = p'(0).
-    const double x[3] = {1.0 / a_cells[0], 1.0 / a_cells[1], 1.0 / a_cells[2]};
-    const double d01 = (err[1] - err[0]) / (x[1] - x[0]), d12 = (err[2] - err[1]) / (x[2] - x[1]);
-    const double d012 = (d12 - d01) / (x[2] - x[0]);
-    const double limit = err[0] - d01 * x[0] + d012 * x[0] * x[1];
-    const double first_order = d01 - d012 * (x[0] + x[1]);
+    const auto [limit, first_order] = fit(a_cells.data(), err.data());
+    const auto [fine_limit, fine_first_order] = fit(a_cells.data() + 1, err.data() + 1);
+    std::printf(
+        "c %.3f: K / K_ZH - 1 = %+.4f %+.4f %+.4f %+.4f at a = %.2f %.2f %.2f %.2f; "
+        "limit %+.4f (finest three: %+.4f), A = %.3f (%.3f) cells\n",
+        c, err[0], err[1], err[2], err[3], a_cells[0], a_cells[1], a_cells[2], a_cells[3], limit,
+        fine_limit, first_order, fine_first_order);
     RecordProperty("limit_c" + std::to_string(c), std::to_string(limit));
     EXPECT_NEAR(limit, 0.0, 0.005) << "c " << c;
+    EXPECT_NEAR(fine_limit, limit, 0.005) << "c " << c;
     EXPECT_GT(first_order, 0.0) << "c " << c;
   }
 }
