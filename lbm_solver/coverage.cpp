@@ -169,11 +169,23 @@ void offset_polygon(const double* xy, int n, double d, double* out) {
   }
 }
 
+// The layers of the grid that prism u covers (a positive overlap), ascending.
+void prism_layer_list(const UprightPrism& u, int nz, std::vector<int>& out) {
+  int k0, k1;
+  prism_layers(u.z0, u.z1, nz, k0, k1);
+  out.clear();
+  for (int k = k0; k <= k1; ++k)
+    if (layer_overlap(u.z0, u.z1, k) > 0.0) out.push_back(k);
+}
+
 // exact's links (in cell order) on the cells they have and, for an upright prism, on every
-// cell within kCoverMargin of its base, with gamma 0 where exact has none.
+// cell within kCoverMargin of its base, with gamma 0 where exact has none; layout gets the
+// columns and layers of those cells (empty if they are not layers of the same columns).
 template <class T>
 void with_margin(const Grid<T>& g, const ParticleMotion& m, std::int32_t index,
-                 const std::vector<Link>& exact, std::vector<Link>& out) {
+                 const std::vector<Link>& exact, std::vector<Link>& out, PrismLayout& layout) {
+  layout.columns.clear();
+  layout.layers.clear();
   UprightPrism u;
   if (!upright_prism(m, u)) {
     out = exact;
@@ -193,6 +205,83 @@ void with_margin(const Grid<T>& g, const ParticleMotion& m, std::int32_t index,
       out.push_back({r.cell, index, 0.0});
   }
   out.insert(out.end(), exact.begin() + static_cast<std::ptrdiff_t>(a), exact.end());
+  if (out.size() != reach.size()) return;  // exact reached past the margin: no layout
+  const int cells[3] = {g.nx, g.ny, g.nz};
+  thread_local std::vector<PrismColumn> columns;
+  prism_columns(wide.xy, wide.n, cells, columns);
+  prism_layer_list(wide, g.nz, layout.layers);
+  if (columns.size() * layout.layers.size() != out.size()) {
+    layout.layers.clear();
+    return;
+  }
+  for (const PrismColumn& col : columns) layout.columns.emplace_back(col.i, col.j);
+  // What the gammas of out hold: u's areas on the layout's squares, and u's heights.
+  thread_local std::vector<PrismColumn> base;
+  prism_columns(u.xy, u.n, cells, base);
+  layout.area.assign(columns.size(), 0.0);
+  std::size_t c = 0;
+  for (const PrismColumn& e : base) {
+    while (c < columns.size() && (columns[c].j != e.j || columns[c].i != e.i)) ++c;
+    if (c == columns.size()) {  // (cannot happen: exact lies within out)
+      layout.layers.clear();
+      return;
+    }
+    layout.area[c++] = e.area;
+  }
+  layout.height.clear();
+  for (int k : layout.layers) layout.height.push_back(layer_overlap(u.z0, u.z1, k));
+}
+
+// Column c's new area in each layer n of links (overlap height[n]), written where the gamma
+// changes, into the merged links too.
+void set_column(std::size_t c, double area, const std::vector<double>& height, std::size_t nc,
+                std::vector<Link>& links, const std::vector<std::uint32_t>& position,
+                std::vector<Link>& merged) {
+  for (std::size_t n = 0; n < height.size(); ++n) {
+    const double gamma = area > 0.0 ? std::min(1.0, area * height[n]) : 0.0;
+    Link& l = links[n * nc + c];
+    if (gamma == l.gamma) continue;
+    l.gamma = gamma;
+    merged[position[n * nc + c]].gamma = gamma;
+  }
+}
+
+// The kept cells of an upright prism updated in place with the exact gammas of u (what
+// keep_cells gives from its exact links), the changed ones written into the merged links too;
+// only the squares whose area changed are visited, unless the layers' heights did. False
+// (nothing changed) if u covers a square or layer outside the layout.
+template <class T>
+bool keep_columns(const Grid<T>& g, const UprightPrism& u, PrismLayout& layout,
+                  std::vector<Link>& links, const std::vector<std::uint32_t>& position,
+                  std::vector<Link>& merged) {
+  thread_local std::vector<PrismColumn> exact;
+  thread_local std::vector<int> layers;
+  thread_local std::vector<double> area, height;
+  const int cells[3] = {g.nx, g.ny, g.nz};
+  prism_layer_list(u, g.nz, layers);
+  if (layers != layout.layers) return false;
+  prism_columns(u.xy, u.n, cells, exact);
+  const std::size_t nc = layout.columns.size();
+  area.assign(nc, 0.0);
+  auto row_major = [](const std::pair<int, int>& a, const std::pair<int, int>& b) {
+    return a.second != b.second ? a.second < b.second : a.first < b.first;
+  };
+  std::size_t c = 0;
+  for (const PrismColumn& e : exact) {
+    const std::pair<int, int> at{e.i, e.j};
+    while (c < nc && row_major(layout.columns[c], at)) ++c;
+    if (c == nc || layout.columns[c] != at) return false;
+    area[c++] = e.area;
+  }
+  height.resize(layers.size());
+  for (std::size_t n = 0; n < layers.size(); ++n) height[n] = layer_overlap(u.z0, u.z1, layers[n]);
+  const bool same_heights = height == layout.height;
+  for (std::size_t col = 0; col < nc; ++col)
+    if (!same_heights || area[col] != layout.area[col])
+      set_column(col, area[col], height, nc, links, position, merged);
+  layout.area.swap(area);
+  layout.height.swap(height);
+  return true;
 }
 
 // before's cells with exact's gammas (0 where exact has none), if exact has no other cells.
@@ -254,19 +343,33 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
   cov.fresh.resize(p.size());
   cov.position.resize(p.size());
   cov.kept_cells.assign(p.size(), 0);
+  cov.by_columns.assign(p.size(), 0);
+  cov.layout.resize(p.size());
 #pragma omp parallel for schedule(dynamic, 4) if (np > 8)
   for (long pi = 0; pi < np; ++pi) {
+    // An upright prism whose base stays within its kept squares: only the squares' areas, once
+    // for all layers (the grains of a pseudo-2D slab span all of them).
+    if (UprightPrism u;
+        same_sources && !cov.layout[pi].layers.empty() && upright_prism(p[pi], u) &&
+        keep_columns(g, u, cov.layout[pi], cov.scratch[pi], cov.position[pi], cov.links)) {
+      cov.kept_cells[pi] = cov.by_columns[pi] = 1;
+      continue;
+    }
     thread_local std::vector<Link> exact;
     const auto index = static_cast<std::int32_t>(pi);
     particle_links(g, p[pi], index, depth, exact);
     std::vector<Link>& now = cov.fresh[pi];
     cov.kept_cells[pi] = same_sources && keep_cells(exact, cov.scratch[pi], now);
-    if (!cov.kept_cells[pi]) with_margin(g, p[pi], index, exact, now);
+    if (!cov.kept_cells[pi])
+      with_margin(g, p[pi], index, exact, now, cov.layout[pi]);
+    else
+      cov.layout[pi].layers.clear();  // its areas and heights no longer those of the gammas
   }
   const bool in_place = same_sources && std::all_of(cov.kept_cells.begin(), cov.kept_cells.end(),
                                                     [](std::uint8_t kept) { return kept != 0; });
 #pragma omp parallel for schedule(dynamic, 4) if (np > 8)
   for (long pi = 0; pi < np; ++pi) {
+    if (cov.by_columns[pi]) continue;  // scratch and links are up to date
     cov.scratch[pi].swap(cov.fresh[pi]);
     if (!in_place) {
       cov.position[pi].resize(cov.scratch[pi].size());

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "grid.hpp"
@@ -27,6 +28,15 @@ struct Link {
   double gamma;
 };
 
+// An upright prism's kept cells as layers of the same squares: layer n's link of column c is
+// the particle's link n * columns.size() + c (in cell order). Empty: not known for this set.
+struct PrismLayout {
+  std::vector<std::pair<int, int>> columns;  // (i, j), row by row
+  std::vector<int> layers;                   // k, ascending
+  std::vector<double> area;                  // per column, the base's area its gammas hold
+  std::vector<double> height;                // per layer, the prism's overlap they hold
+};
+
 struct Coverage {
   std::vector<Link> links;           // sorted by cell, then particle
   std::vector<std::uint32_t> begin;  // links of slot s: [begin[s], begin[s+1])
@@ -42,6 +52,8 @@ struct Coverage {
   std::vector<std::uint32_t> count;      // per cell, for the merge
   std::vector<std::vector<Link>> fresh;  // per particle, this imprint's links
   std::vector<std::uint8_t> kept_cells;  // per particle: fresh has scratch's cells
+  std::vector<PrismLayout> layout;       // per particle, of scratch's cells
+  std::vector<std::uint8_t> by_columns;  // per particle: scratch updated in place, column-wise
   // Set by whoever changes the static links that cover() gets; cover() then merges anew.
   bool statics_changed = true;
   std::size_t static_count = 0;  // static links of the last merge

@@ -2,6 +2,8 @@
 // (gamma 0 where it left), and the gammas rewritten in place are those a new merge gives.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "coverage.hpp"
@@ -10,13 +12,14 @@ using namespace porefrac::lbm;
 
 namespace {
 
-// Two upright boxes (exact prism coverage) at x offset dx.
-std::vector<ParticleMotion> boxes(const ConvexPolyhedron& core, double dx) {
+// Two upright boxes (exact prism coverage) at offset dx in x and dz in z.
+std::vector<ParticleMotion> boxes(const ConvexPolyhedron& core, double dx, double dz = 0.0) {
   std::vector<ParticleMotion> p(2);
   const double at[2][3] = {{6.3, 7.1, 2.0}, {15.2, 14.6, 2.0}};
   for (int n = 0; n < 2; ++n) {
     for (int a = 0; a < 3; ++a) p[n].x[a] = at[n][a];
     p[n].x[0] += dx;
+    p[n].x[2] += dz;
     p[n].radius = 0.0;
     p[n].core = &core;
   }
@@ -111,11 +114,14 @@ TEST(Coverage, InPlaceUpdateMatchesANewMerge) {
   expect_as_fresh(g, statics, boxes(core, 0.0), cov);
   const double before = particle_gamma(cov);
   const std::vector<std::size_t> cells = link_cells(cov);
-  // Within the margin (coverage.hpp): the same cells, other gammas, in place.
-  for (const double dx : {1e-3, 0.2 * kCoverMargin, -0.9 * kCoverMargin}) {
-    const auto nudged = boxes(core, dx);
+  // Within the margin (coverage.hpp): the same cells, other gammas, in place, square by square
+  // (by_columns); a move in z changes the end layers' heights, and every layer is redone.
+  for (const auto& [dx, dz] : {std::pair{1e-3, 0.0}, std::pair{0.2 * kCoverMargin, 0.0},
+                               std::pair{-0.9 * kCoverMargin, 0.0}, std::pair{0.0, 0.1}}) {
+    const auto nudged = boxes(core, dx, dz);
     cover(g, statics, nudged, 2, cov);
-    EXPECT_EQ(link_cells(cov), cells) << dx;
+    EXPECT_EQ(link_cells(cov), cells) << dx << " " << dz;
+    EXPECT_EQ(cov.by_columns, (std::vector<std::uint8_t>{1, 1})) << dx << " " << dz;
     expect_same_solid(g, statics, nudged, cov);
   }
   EXPECT_NE(particle_gamma(cov), before);
