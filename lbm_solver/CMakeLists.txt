@@ -29,6 +29,9 @@ target_link_libraries(porefrac_lbm PRIVATE porefrac_lbm_lib)
 # Speed against memory bandwidth: run by launch/bench.sh, not by the tests.
 add_executable(lbm_bench bench/lbm_bench.cpp)
 target_link_libraries(lbm_bench PRIVATE porefrac_lbm_lib)
+# The triad's loop is a few instructions: where the linker happens to place it decided 20 % of
+# its bandwidth (28 against 34 GB/s, the same code 32 bytes apart). Aligned, it does not.
+set_source_files_properties(bench/lbm_bench.cpp PROPERTIES COMPILE_OPTIONS -falign-loops=64)
 
 # A second fluid solver: analytic Stokes drag, no lattice (proves the fluid role is swappable).
 add_executable(porefrac_stokes stokes/stokes_main.cpp)

@@ -50,6 +50,16 @@ Boundaries::Boundaries(const Grid<T>& g, const BoundarySetup& setup) {
               *strongest);
         }
       }
+  const bool small = kQ * g.cells <= UINT32_MAX;
+  registry::for_each<Conditions>([&]<class C, std::size_t I>() {
+    if constexpr (requires { C::kCopy; }) {
+      if (!small) return;
+      for (const GhostLink& l : links_[I])
+        copies_[I].push_back(
+            {static_cast<std::uint32_t>(l.dst), static_cast<std::uint32_t>(l.src)});
+      links_[I] = {};
+    }
+  });
 }
 
 // Links are independent (see boundary/condition.hpp), so threads share them; below kSerial
@@ -58,6 +68,13 @@ template <class T>
 void Boundaries::apply(Grid<T>& g, double ramp) const {
   constexpr std::size_t kSerial = 4096;
   registry::for_each<Conditions>([&]<class C, std::size_t I>() {
+    if (const std::vector<CopyLink>& copies = copies_[I]; !copies.empty()) {
+      T* f = g.f.data();
+      const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(copies.size());
+#pragma omp parallel for schedule(static) if (copies.size() > kSerial)
+      for (std::ptrdiff_t i = 0; i < n; ++i) f[copies[i].dst] = f[copies[i].src];
+      return;
+    }
     const std::vector<GhostLink>& links = links_[I];
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(links.size());
     bool ramps = false;
@@ -83,6 +100,7 @@ static_assert(std::is_same_v<std::tuple_element_t<0, Conditions>, Wall>,
 std::size_t Boundaries::links() const {
   std::size_t n = 0;
   for (const auto& l : links_) n += l.size();
+  for (const auto& l : copies_) n += l.size();
   return n;
 }
 

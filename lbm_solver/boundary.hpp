@@ -6,6 +6,7 @@
 // applied condition by condition.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <tuple>
 #include <vector>
 
@@ -27,6 +28,12 @@ struct BoundarySetup {
   std::vector<FaceRegion> regions;
 };
 
+// A link of a copying condition (kCopy) by its two population indices: an eighth of the bytes
+// of a GhostLink, which the periodic faces of a thin slab read by the million every step.
+struct CopyLink {
+  std::uint32_t dst, src;
+};
+
 class Boundaries {
  public:
   template <class T>
@@ -39,8 +46,10 @@ class Boundaries {
   const std::vector<GhostLink>& wall_links() const { return links_[0]; }
 
  private:
-  // The links of each condition, in registry order.
+  // The links of each condition, in registry order; a copying condition's are in copies_ when
+  // their indices fit in 32 bits.
   std::array<std::vector<GhostLink>, std::tuple_size_v<Conditions>> links_;
+  std::array<std::vector<CopyLink>, std::tuple_size_v<Conditions>> copies_;
 };
 
 }  // namespace porefrac::lbm

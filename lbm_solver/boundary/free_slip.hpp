@@ -12,6 +12,7 @@ struct FreeSlip {
   static constexpr const char* kName = "free_slip";
   static constexpr std::array<const char*, 0> kKeys{};
   static constexpr bool kPaired = false;
+  static constexpr bool kCopy = true;  // apply copies src to dst: kept as a CopyLink
   static constexpr int kRank = 1;
 
   template <class Reader>

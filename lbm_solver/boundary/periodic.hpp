@@ -13,6 +13,7 @@ struct Periodic {
   static constexpr std::array<const char*, 0> kKeys{};
   static constexpr int kRank = 0;
   static constexpr bool kPaired = true;
+  static constexpr bool kCopy = true;  // apply copies src to dst: kept as a CopyLink
 
   template <class Reader>
   static Periodic read(const Reader&, const scene::LatticeUnits&) {
