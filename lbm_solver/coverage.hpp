@@ -51,7 +51,8 @@ struct Coverage {
   std::vector<std::uint32_t> load_begin;
   std::vector<std::uint32_t> count;      // per cell, for the merge
   std::vector<std::vector<Link>> fresh;  // per particle, this imprint's links
-  std::vector<std::uint8_t> kept_cells;  // per particle: fresh has scratch's cells
+  std::vector<std::uint8_t> kept_cells;  // per particle: it keeps scratch's cells (fresh holds
+                                         // their new gammas, unless by_columns)
   std::vector<PrismLayout> layout;       // per particle, of scratch's cells
   std::vector<std::uint8_t> by_columns;  // per particle: scratch updated in place, column-wise
   // Set by whoever changes the static links that cover() gets; cover() then merges anew.
