@@ -79,17 +79,33 @@ void Boundaries::apply(Grid<T>& g, double ramp) const {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(links.size());
     bool ramps = false;
     if constexpr (requires { C::ramped(0.0, 0.0); }) ramps = ramp < 1.0;
-#pragma omp parallel for schedule(static) if (links.size() > kSerial)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if constexpr (requires { C::ramped(0.0, 0.0); }) {
-        if (ramps) {
+    if constexpr (requires { typename C::Cache; }) {
+      // A ghost cell's links come one after another and read the same interior cell: each
+      // thread keeps that cell's moments over its run of links (reset for every fill).
+#pragma omp parallel if (links.size() > kSerial)
+      {
+        typename C::Cache cache;
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
           GhostLink l = links[i];
-          l.value = C::ramped(l.value, ramp);
-          C::apply(g, l);
-          continue;
+          if constexpr (requires { C::ramped(0.0, 0.0); })
+            if (ramps) l.value = C::ramped(l.value, ramp);
+          C::apply(g, l, cache);
         }
       }
-      C::apply(g, links[i]);
+    } else {
+#pragma omp parallel for schedule(static) if (links.size() > kSerial)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if constexpr (requires { C::ramped(0.0, 0.0); }) {
+          if (ramps) {
+            GhostLink l = links[i];
+            l.value = C::ramped(l.value, ramp);
+            C::apply(g, l);
+            continue;
+          }
+        }
+        C::apply(g, links[i]);
+      }
     }
   });
 }

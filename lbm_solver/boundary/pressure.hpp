@@ -29,16 +29,25 @@ struct Pressure {
     const std::size_t cell = g.index(l.normal[0], l.normal[1], l.normal[2]);
     return {l.dst(g), l.q * g.cells + cell, cell, l.q, density};
   }
+  // The density and velocity of the interior cell the last link read (Boundaries::apply).
+  struct Cache {
+    std::size_t cell = ~std::size_t{0};
+    double rho = 0.0, u[3] = {0.0, 0.0, 0.0};
+  };
   // Guo, Zheng & Shi (2002): the equilibrium of the imposed density and the neighbour's
   // velocity, plus the neighbour's non-equilibrium part, so shear stress passes intact.
   template <class T>
-  static void apply(Grid<T>& g, const GhostLink& l) {
-    double fi[kQ], rho, m[3];
-    for (int q = 0; q < kQ; ++q) fi[q] = g.at(q, l.cell);
-    moments(fi, rho, m);
-    const double u[3] = {m[0] / rho, m[1] / rho, m[2] / rho};
+  static void apply(Grid<T>& g, const GhostLink& l, Cache& c) {
+    if (c.cell != l.cell) {
+      double fi[kQ], m[3];
+      for (int q = 0; q < kQ; ++q) fi[q] = g.at(q, l.cell);
+      moments(fi, c.rho, m);
+      for (int a = 0; a < 3; ++a) c.u[a] = m[a] / c.rho;
+      c.cell = l.cell;
+    }
+    const double* u = c.u;
     g.f[l.dst] = static_cast<T>(equilibrium(l.q, l.value, u[0], u[1], u[2]) +
-                                (g.f[l.src] - equilibrium(l.q, rho, u[0], u[1], u[2])));
+                                (g.f[l.src] - equilibrium(l.q, c.rho, u[0], u[1], u[2])));
   }
 };
 
