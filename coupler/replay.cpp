@@ -118,7 +118,32 @@ class Replayer {
 
 }  // namespace
 
+// The run's first STEP must follow its SHAPES where it has a solid (KINEMATICS): a recording
+// that began after the shapes went out (a logger slow to subscribe) would leave the fluid
+// waiting for them for ever.
+void check_start(const ReplayOptions& options) {
+  lcm::LogFile log(options.log, "r");
+  if (!log.good()) throw ReplayInputError("cannot read " + options.log);
+  bool shapes = false, step_first = false;
+  auto of_run = [&](const lcm::LogEvent& ev, auto msg) {
+    const std::size_t size = ev.datalen > 0 ? static_cast<std::size_t>(ev.datalen) : 0;
+    return transport::decode_untrusted(msg, ev.data, size).empty() && msg.run_id == options.run_id;
+  };
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    if (ev->channel == ch::kShapes && of_run(*ev, porefrac::shapes_t{})) shapes = true;
+    if (ev->channel == ch::kStep && !shapes && of_run(*ev, porefrac::step_t{})) step_first = true;
+    if (ev->channel == ch::kKinematics && of_run(*ev, porefrac::kinematics_t{})) {
+      if (shapes && !step_first) return;
+      throw ReplayInputError(options.log + " holds KINEMATICS of run " +
+                             std::to_string(options.run_id) +
+                             " but not its SHAPES before its first step (the recording began "
+                             "late)");
+    }
+  }
+}
+
 int replay_solid_side(const ReplayOptions& options) {
+  check_start(options);
   lcm::LogFile log(options.log, "r");
   if (!log.good()) throw ReplayInputError("cannot read " + options.log);
   Replayer replayer(options);

@@ -225,7 +225,18 @@ if [ "$record" -eq 1 ]; then
   setpriv --pdeathsig TERM lcm-logger -f ${url:+-l "$url"} "$out/messages.lcmlog" \
     >"$out/logger.log" 2>&1 &
   logger_pid=$!
-  sleep 0.3  # subscribed before the first message
+  # Subscribed before the first message: a recording without the solid's SHAPES cannot be
+  # replayed. The logger's receive socket (the LCM port) is bound when it subscribes; on a
+  # loaded machine that took longer than a fixed wait.
+  port=7667
+  [ -n "$url" ] && port="$(echo "$url" | sed -n 's/^[a-z]*:\/\/[^:]*:\([0-9][0-9]*\).*/\1/p')"
+  for _ in $(seq 200); do
+    ss -uanp 2>/dev/null | grep -qE ":${port:-7667}[[:space:]].*pid=${logger_pid}," && break
+    kill -0 "$logger_pid" 2>/dev/null ||
+      { echo "error: lcm-logger stopped (log: $out/logger.log)" >&2; exit 1; }
+    sleep 0.05
+  done
+  sleep 0.1
 fi
 for role in $roles; do
   case "$role" in

@@ -1,6 +1,7 @@
 // Swapping solvers as a user would: the real DEM against the analytic Stokes fluid, the real
 // LBM against the prescribed-motion solid, and a recorded solid side replayed to a fresh LBM.
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -107,6 +108,29 @@ TEST(Swap, ReplayedSolidSideGivesBitIdenticalFluidOutput) {
     EXPECT_EQ(slurp(rec + "/" + file), slurp(rep + "/" + file)) << file;
     EXPECT_EQ(slurp(rec + "/" + file), slurp(lossy + "/" + file)) << file;
   }
+}
+
+// A recording that began after the solid's SHAPES went out (a logger slow to subscribe) is
+// refused, not replayed into a fluid that would wait for the shapes for ever.
+TEST(Swap, RecordingThatMissedTheShapesIsRefused) {
+  const std::string rec = fresh_out_dir("late_recording"), rep = fresh_out_dir("late_replay");
+  const RunResult r = run_scene(root_path("tests/scenes/small_sphere.toml"), rec, {"--record"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  {
+    lcm::LogFile in(rec + "/messages.lcmlog", "r"), out(rec + "/late.lcmlog", "w");
+    ASSERT_TRUE(in.good() && out.good());
+    int shapes = 0;
+    while (const lcm::LogEvent* ev = in.readNextEvent())
+      if (ev->channel == "PF_SHAPES")
+        ++shapes;
+      else
+        out.writeEvent(const_cast<lcm::LogEvent*>(ev));
+    ASSERT_GT(shapes, 0);
+  }
+  fs::rename(rec + "/late.lcmlog", rec + "/messages.lcmlog");
+  EXPECT_EQ(replay(rec, rep), 1);
+  EXPECT_NE(slurp(rep + ".replay.log").find("but not its SHAPES before its first step"), std::string::npos)
+      << slurp(rep + ".replay.log");
 }
 
 TEST(Swap, ReplayOfALogThatIsNotOneIsRefused) {
