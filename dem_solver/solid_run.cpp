@@ -163,8 +163,7 @@ int run_solid(const SolidScene& scene, Model& model, const process::ProcessOptio
       if (auto where = find_blowup(bodies, scene.domain.size, dt / solid.substeps, n);
           !where.empty())
         session.blowup(n, where);
-      if ((n + 1) % scene.run.output_every == 0)
-        writer.write(cmd.time + dt, bodies, model.hydro);
+      if ((n + 1) % scene.run.output_every == 0) writer.write(cmd.time + dt, bodies, model.hydro);
       broken.clear();
       const auto events = std::move(model.bonds.events);
       model.bonds.events.clear();

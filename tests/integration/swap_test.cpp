@@ -129,7 +129,8 @@ TEST(Swap, RecordingThatMissedTheShapesIsRefused) {
   }
   fs::rename(rec + "/late.lcmlog", rec + "/messages.lcmlog");
   EXPECT_EQ(replay(rec, rep), 1);
-  EXPECT_NE(slurp(rep + ".replay.log").find("but not its SHAPES before its first step"), std::string::npos)
+  EXPECT_NE(slurp(rep + ".replay.log").find("but not its SHAPES before its first step"),
+            std::string::npos)
       << slurp(rep + ".replay.log");
 }
 
