@@ -169,6 +169,22 @@ void offset_polygon(const double* xy, int n, double d, double* out) {
   }
 }
 
+// base's areas on the squares (both row by row), 0 where base has none; false if base covers a
+// square that is not one of them.
+bool areas_on(const std::vector<PrismColumn>& squares, const std::vector<PrismColumn>& base,
+              std::vector<double>& area) {
+  area.assign(squares.size(), 0.0);
+  std::size_t c = 0;
+  for (const PrismColumn& e : base) {
+    while (c < squares.size() &&
+           (squares[c].j < e.j || (squares[c].j == e.j && squares[c].i < e.i)))
+      ++c;
+    if (c == squares.size() || squares[c].j != e.j || squares[c].i != e.i) return false;
+    area[c++] = e.area;
+  }
+  return true;
+}
+
 // The layers of the grid that prism u covers (a positive overlap), ascending.
 void prism_layer_list(const UprightPrism& u, int nz, std::vector<int>& out) {
   int k0, k1;
@@ -207,27 +223,18 @@ void with_margin(const Grid<T>& g, const ParticleMotion& m, std::int32_t index,
   out.insert(out.end(), exact.begin() + static_cast<std::ptrdiff_t>(a), exact.end());
   if (out.size() != reach.size()) return;  // exact reached past the margin: no layout
   const int cells[3] = {g.nx, g.ny, g.nz};
-  thread_local std::vector<PrismColumn> columns;
-  prism_columns(wide.xy, wide.n, cells, columns);
+  prism_columns(wide.xy, wide.n, cells, layout.columns);
   prism_layer_list(wide, g.nz, layout.layers);
-  if (columns.size() * layout.layers.size() != out.size()) {
+  // What the gammas of out hold: u's areas on the layout's squares, and u's heights.
+  thread_local std::vector<PrismColumn> base;
+  thread_local std::vector<double> area;
+  prism_columns(u.xy, u.n, cells, base);
+  if (layout.columns.size() * layout.layers.size() != out.size() ||
+      !areas_on(layout.columns, base, area)) {
     layout.layers.clear();
     return;
   }
-  for (const PrismColumn& col : columns) layout.columns.emplace_back(col.i, col.j);
-  // What the gammas of out hold: u's areas on the layout's squares, and u's heights.
-  thread_local std::vector<PrismColumn> base;
-  prism_columns(u.xy, u.n, cells, base);
-  layout.area.assign(columns.size(), 0.0);
-  std::size_t c = 0;
-  for (const PrismColumn& e : base) {
-    while (c < columns.size() && (columns[c].j != e.j || columns[c].i != e.i)) ++c;
-    if (c == columns.size()) {  // (cannot happen: exact lies within out)
-      layout.layers.clear();
-      return;
-    }
-    layout.area[c++] = e.area;
-  }
+  for (std::size_t c = 0; c < area.size(); ++c) layout.columns[c].area = area[c];
   layout.height.clear();
   for (int k : layout.layers) layout.height.push_back(layer_overlap(u.z0, u.z1, k));
 }
@@ -261,25 +268,16 @@ bool keep_columns(const Grid<T>& g, const UprightPrism& u, PrismLayout& layout,
   prism_layer_list(u, g.nz, layers);
   if (layers != layout.layers) return false;
   prism_columns(u.xy, u.n, cells, exact);
+  if (!areas_on(layout.columns, exact, area)) return false;
   const std::size_t nc = layout.columns.size();
-  area.assign(nc, 0.0);
-  auto row_major = [](const std::pair<int, int>& a, const std::pair<int, int>& b) {
-    return a.second != b.second ? a.second < b.second : a.first < b.first;
-  };
-  std::size_t c = 0;
-  for (const PrismColumn& e : exact) {
-    const std::pair<int, int> at{e.i, e.j};
-    while (c < nc && row_major(layout.columns[c], at)) ++c;
-    if (c == nc || layout.columns[c] != at) return false;
-    area[c++] = e.area;
-  }
   height.resize(layers.size());
   for (std::size_t n = 0; n < layers.size(); ++n) height[n] = layer_overlap(u.z0, u.z1, layers[n]);
   const bool same_heights = height == layout.height;
-  for (std::size_t col = 0; col < nc; ++col)
-    if (!same_heights || area[col] != layout.area[col])
-      set_column(col, area[col], height, nc, links, position, merged);
-  layout.area.swap(area);
+  for (std::size_t col = 0; col < nc; ++col) {
+    if (same_heights && area[col] == layout.columns[col].area) continue;
+    set_column(col, area[col], height, nc, links, position, merged);
+    layout.columns[col].area = area[col];
+  }
   layout.height.swap(height);
   return true;
 }

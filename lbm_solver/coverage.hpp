@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <utility>
 #include <vector>
 
+#include "cell_area.hpp"
 #include "grid.hpp"
 #include "polyhedron.hpp"
 
@@ -31,10 +31,9 @@ struct Link {
 // An upright prism's kept cells as layers of the same squares: layer n's link of column c is
 // the particle's link n * columns.size() + c (in cell order). Empty: not known for this set.
 struct PrismLayout {
-  std::vector<std::pair<int, int>> columns;  // (i, j), row by row
-  std::vector<int> layers;                   // k, ascending
-  std::vector<double> area;                  // per column, the base's area its gammas hold
-  std::vector<double> height;                // per layer, the prism's overlap they hold
+  std::vector<PrismColumn> columns;  // row by row, each with the base's area its gammas hold
+  std::vector<int> layers;           // k, ascending
+  std::vector<double> height;        // per layer, the prism's overlap its gammas hold
 };
 
 struct Coverage {
