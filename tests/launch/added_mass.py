@@ -63,6 +63,31 @@ def fit_oscillation(out, dataset, component, w, inertia, rate):
     return c, d, residual
 
 
+def check_fits(tag, out, fit, c_ref, d_ref, unit, uncorrected_above, d_tolerance=None):
+    """Prints both runs' fits and returns whether they pass: the fitted form (residual <= 3 %),
+    C within 5 % of c_ref with the correction, above uncorrected_above x c_ref without it, and D
+    within d_tolerance of d_ref where one is given."""
+    ok = True
+    for name in ("corrected", "uncorrected"):
+        c, d, res = fit(os.path.join(out, name))
+        print(f"{tag}: {name}: C = {c:.4f} ({100 * (c / c_ref - 1):+.1f} % against "
+              f"{c_ref:.4f}), D = {d:.4g} {unit} ({100 * (d / d_ref - 1):+.1f} % against "
+              f"{d_ref:.4g}), fit residual {100 * res:.1f} %")
+        failures = []
+        if res > 0.03:
+            failures.append(f"{name}: the load is not of the fitted form")
+        if d_tolerance is not None and abs(d / d_ref - 1) > d_tolerance:
+            failures.append(f"{name}: D is not within {100 * d_tolerance:g} % of the reference")
+        if name == "corrected" and abs(c / c_ref - 1) > 0.05:
+            failures.append("with the correction C is not within 5 % of the reference")
+        if name == "uncorrected" and c < uncorrected_above * c_ref:
+            failures.append("without the correction the interior fluid's inertia is gone")
+        for f in failures:
+            print(f"{tag}: FAIL: {f}")
+        ok = ok and not failures
+    return ok
+
+
 def fit(out):
     return fit_oscillation(out, "hydro_force", 0, W, RHO * 4.0 / 3.0 * math.pi * R**3, A * W)
 
@@ -74,21 +99,7 @@ def main():
     run_both(out, SCENE)
     delta = math.sqrt(2 * NU / W)
     c_ref, d_ref = 0.5 + 9 * delta / (4 * R), 6 * math.pi * RHO * NU * R * (1 + R / delta)
-    ok = True
-    for name in ("corrected", "uncorrected"):
-        c, d, res = fit(os.path.join(out, name))
-        print(f"added_mass: {name}: C = {c:.4f} ({100 * (c / c_ref - 1):+.1f} % against Stokes "
-              f"{c_ref:.4f}), D = {d:.4g} N s/m ({100 * (d / d_ref - 1):+.1f} % against "
-              f"{d_ref:.4g}), fit residual {100 * res:.1f} %")
-        if res > 0.03:
-            ok = False
-            print(f"added_mass: FAIL {name}: the force is not of the fitted form")
-        if name == "corrected" and abs(c / c_ref - 1) > 0.05:
-            ok = False
-            print("added_mass: FAIL: with the correction C is not within 5 % of Stokes")
-        if name == "uncorrected" and c < 1.3 * c_ref:
-            ok = False
-            print("added_mass: FAIL: without the correction the interior fluid's inertia is gone")
+    ok = check_fits("added_mass", out, fit, c_ref, d_ref, "N s/m", 1.3)
     sys.exit(0 if ok else 1)
 
 

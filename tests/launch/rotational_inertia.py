@@ -19,7 +19,7 @@ import math
 import os
 import sys
 
-from added_mass import fit_oscillation, run_both
+from added_mass import check_fits, fit_oscillation, run_both
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "tests", "scenes", "rotating_sphere.toml")
@@ -46,24 +46,7 @@ def main():
     out = sys.argv[1]
     run_both(out, SCENE)
     c_ref, d_ref = reference()
-    ok = True
-    for name in ("corrected", "uncorrected"):
-        c, d, res = fit(os.path.join(out, name))
-        print(f"rotational_inertia: {name}: C = {c:.4f} ({100 * (c / c_ref - 1):+.1f} % against "
-              f"{c_ref:.4f}), D = {d:.4g} N m s ({100 * (d / d_ref - 1):+.1f} % against "
-              f"{d_ref:.4g}), fit residual {100 * res:.1f} %")
-        if res > 0.03:
-            ok = False
-            print(f"rotational_inertia: FAIL {name}: the torque is not of the fitted form")
-        if abs(d / d_ref - 1) > 0.05:
-            ok = False
-            print(f"rotational_inertia: FAIL {name}: D is not within 5 % of the solution")
-        if name == "corrected" and abs(c / c_ref - 1) > 0.05:
-            ok = False
-            print("rotational_inertia: FAIL: with the correction C is not within 5 % of the solution")
-        if name == "uncorrected" and c < 1.5 * c_ref:
-            ok = False
-            print("rotational_inertia: FAIL: without the correction the interior fluid's inertia is gone")
+    ok = check_fits("rotational_inertia", out, fit, c_ref, d_ref, "N m s", 1.5, d_tolerance=0.05)
     sys.exit(0 if ok else 1)
 
 
