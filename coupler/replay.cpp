@@ -116,8 +116,6 @@ class Replayer {
   porefrac::done_t last_done_{};
 };
 
-}  // namespace
-
 // The run's first STEP must follow its SHAPES where it has a solid (KINEMATICS): a recording
 // that began after the shapes went out (a logger slow to subscribe) would leave the fluid
 // waiting for them for ever.
@@ -141,6 +139,8 @@ void check_start(const ReplayOptions& options) {
     }
   }
 }
+
+}  // namespace
 
 int replay_solid_side(const ReplayOptions& options) {
   check_start(options);
