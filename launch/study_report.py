@@ -47,7 +47,8 @@ def load_row(run_dir):
     p = _read_json(os.path.join(run_dir, "study_params.json")) or {}
     a = _read_json(os.path.join(run_dir, "fracture_analysis.json"))
     s = _read_json(os.path.join(run_dir, "summary.json"))
-    row = {k: p.get(k) for k in ("group", "h_s", "pressure_pa", "seed", "elements")}
+    row = {k: p.get(k) for k in ("group", "h_s", "pressure_pa", "seed", "elements",
+                                 "lattice_factor")}
     row["name"] = os.path.basename(run_dir)
     f = (a or {}).get("failures") or {}
     row.update(q_m=_num((a or {}).get("q_m")), shear_fraction=_num(f.get("shear_fraction")),
@@ -106,16 +107,18 @@ def appendix_b(rows):
 def resolution(rows):
     """The coarser-lattice runs beside the main run they copy (a self-consistency check)."""
     return [{"h_s": f["h_s"], "pressure_pa": f["pressure_pa"], "seed": f["seed"],
-             "coarse_lattice": _pick(f), "base_lattice": _pick(c) if c else None}
+             "lattice_factor": f.get("lattice_factor"), "other_lattice": _pick(f),
+             "base_lattice": _pick(c) if c else None}
             for f, c in _pairs(rows, "resolution")]
 
 
 def resolution_lines(res):
     if not res:
         return []
-    lines = ["(4) lattice resolution (self-consistency, no published value): base vs 2 dx"]
+    lines = ["(4) lattice resolution (self-consistency, no published value): base dx vs "
+             f"{res[0]['lattice_factor'] or 2:g} dx"]
     for a in res:
-        b, c = a["base_lattice"], a["coarse_lattice"]
+        b, c = a["base_lattice"], a["other_lattice"]
         lines.append(f"    h_s {a['h_s']:g}, {a['pressure_pa'] / 1e3:g} kPa: q_m {_qm(b)} vs "
                      f"{_qm(c)}, shear {_pct(b)} vs {_pct(c)}, failures "
                      f"{b['failures'] if b else 'n/a'} vs {c['failures']}")

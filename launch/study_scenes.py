@@ -18,9 +18,12 @@ or need more DEM substeps than the scene's, so the study uses 0.0053 m (989 elem
 0.04} x dp {180, 300} kPa x seed 1..2, and the pair at 300 kPa with 120 elements (119 reached;
 doubling needs more substeps from 134 on). The full grid adds the "resolution" pair: the main
 run of seed 1 at 240 kPa, both h_s, on a lattice twice as coarse at the same tau and channel
-permeability (dx 0.8 mm, dt x 4, DEM substeps x 4; name suffix _dx2). The quick sample has no
-such pair: at dx 1.6 mm even fully solid cells conduct more than its channels (the fluid
-refuses the scene), and a finer lattice costs 32 times as much.
+permeability (dx 0.8 mm, dt x 4, DEM substeps x 4; name suffix _dx2). A base whose channels a
+lattice twice as coarse cannot hold (even fully solid cells would conduct more: the fluid
+refuses such a scene), launch/scenes/hydrofrac_coarse.toml (dx 0.8 mm), gets the pair on a
+lattice twice as fine instead (_dx0.5: dx / 2, dt / 4, substeps / 4). The quick sample has no
+pair: its dx 0.8 mm cannot be coarsened and a finer lattice would cost 32 times as much, so
+the quick grid leaves it out.
 
 Overrides, and nothing else: solid.bonds.heterogeneity, the pressure of every pressure entry
 of [[fluid.inlets]], run.seed, solid.sample.mesh_seed (only where the base scene has it: a
@@ -38,7 +41,7 @@ import tomllib
 HS = (0.23, 0.04)
 FULL = {"pressures": (120e3, 180e3, 240e3, 300e3), "seeds": (1, 2, 3, 4, 5),
         "fine": {"pressure": 240e3, "seed": 1, "elements": 989, "boundary_spacing": 0.0053},
-        "lattice": {"pressure": 240e3, "seed": 1, "factor": 2}}
+        "lattice": {"pressure": 240e3, "seed": 1, "factors": (2, 0.5)}}
 QUICK = {"pressures": (180e3, 300e3), "seeds": (1, 2),
          "fine": {"pressure": 300e3, "seed": 1, "elements": 120}}
 MAX_SUBSTEPS = 100000  # the solid scene's bound
@@ -134,11 +137,11 @@ def _table(doc, dotted):
     return t
 
 
-def coarser_lattice(doc, factor):
-    """The same sample on a lattice `factor` times coarser at the same relaxation time: dx x f,
-    dt x f^2, DEM substeps x f^2 (the same DEM substep), and the channels' permeability held
-    (a channel_gamma, and the gamma of a porous [[fluid.solids]] region, is replaced by the
-    permeability it gives at the base lattice)."""
+def scaled_lattice(doc, factor):
+    """The same sample on a lattice `factor` times coarser (below 1: finer) at the same
+    relaxation time: dx x f, dt x f^2, DEM substeps x f^2 (the same DEM substep), and the
+    channels' permeability held (a channel_gamma, and the gamma of a porous [[fluid.solids]]
+    region, is replaced by the permeability it gives at the base lattice)."""
     lattice = _table(doc, "fluid.lattice")
     run, fluid, solid = _table(doc, "run"), _table(doc, "fluid"), _table(doc, "solid")
     dx, dt, nu = lattice["dx"], run["dt"], fluid["viscosity"]
@@ -153,12 +156,33 @@ def coarser_lattice(doc, factor):
     for region in fluid.get("solids", []):
         if 0 < region.get("gamma", 1.0) < 1:
             region["permeability"] = permeability(region.pop("gamma"))
+    least = permeability(1.0) * factor**2  # a fully solid cell's on the new lattice
+    held = [lattice.get("channel_permeability")]
+    held += [r.get("permeability") for r in fluid.get("solids", [])]
+    if any(k is not None and k < least for k in held):
+        raise StudyError(f"fluid.lattice.dx: a lattice {factor:g} times as coarse cannot hold "
+                         f"the channels' permeability (its least is {least:.3g} m^2)")
+    substeps = solid.get("substeps", 1) * factor**2
+    if substeps != round(substeps) or substeps < 1:
+        raise StudyError(f"solid.substeps: {solid.get('substeps', 1)} x {factor:g}^2 is not a "
+                         "whole number of substeps")
+    if substeps > MAX_SUBSTEPS:
+        raise StudyError(f"solid.substeps: the coarser lattice needs {substeps:g} substeps")
     lattice["dx"] = dx * factor
     run["dt"] = dt * factor**2
-    substeps = solid.get("substeps", 1) * factor**2
-    if substeps > MAX_SUBSTEPS:
-        raise StudyError(f"solid.substeps: the coarser lattice needs {substeps} substeps")
-    solid["substeps"] = substeps
+    solid["substeps"] = int(round(substeps))
+
+
+def resolution_factor(base_doc, factors):
+    """The first of `factors` whose lattice the base scene allows (None if none does), with a
+    line on stderr for each refused."""
+    for f in factors:
+        try:
+            scaled_lattice(copy.deepcopy(base_doc), f)
+            return f
+        except StudyError as e:
+            print(f"study_scenes: no resolution pair at {f:g} dx: {e}", file=sys.stderr)
+    return None
 
 
 def apply_overrides(base, h_s, pressure_pa, seed, elements=None, boundary_spacing=None,
@@ -166,7 +190,7 @@ def apply_overrides(base, h_s, pressure_pa, seed, elements=None, boundary_spacin
     """A copy of the base scene dict with the study's keys set."""
     doc = copy.deepcopy(base)
     if lattice_factor is not None:
-        coarser_lattice(doc, lattice_factor)
+        scaled_lattice(doc, lattice_factor)
     bonds = _table(doc, "solid.bonds")
     if "weibull_shape" in bonds:
         raise StudyError("base scene sets solid.bonds.weibull_shape; the study sets "
@@ -214,7 +238,9 @@ def plan(base_doc, quick):
                      "group": "appendix_b", "h_s": h_s, "pressure_pa": fine["pressure"],
                      "seed": fine["seed"], "elements": fine["elements"], "extra": extra})
     lat = grid.get("lattice")
-    for h_s in HS if lat else ():
+    if lat:  # twice as coarse, or twice as fine where the channels need the resistance
+        lat = dict(lat, factor=resolution_factor(base_doc, lat["factors"]))
+    for h_s in HS if lat and lat["factor"] else ():
         runs.append({"name": run_name(h_s, lat["pressure"], lat["seed"],
                                       lattice_factor=lat["factor"]),
                      "group": "resolution", "h_s": h_s, "pressure_pa": lat["pressure"],

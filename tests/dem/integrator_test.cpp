@@ -115,3 +115,80 @@ TEST(DemIntegrator, PlanarBodySpinsAboutZOnly) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(r(2, k), r0(2, k), 1e-12);
   EXPECT_GT(b.x[0].x(), x0.x());
 }
+
+namespace {
+// The hydrofracturing sample's thinnest grain (element 66 of launch/scenes/hydrofrac.toml):
+// a core 0.37 mm^2 in the plane, 4.8 mm thick, dilated by 1.2 mm, moving in the plane.
+Bodies sliver_grain() {
+  Bodies b;
+  Polyhedron core =
+      make_prism({Vec2(0.0, 0.0), Vec2(1.7e-3, 0.0), Vec2(0.4e-3, 0.44e-3)}, 0.0, 4.8e-3);
+  core.finish();
+  b.add_spheropolyhedron(0, core, 1.2e-3, 5000.0, Vec3::Zero(), Vec3::Zero());
+  b.fixed[0] = kFixZ | kFixTilt;
+  return b;
+}
+
+// Angle about z of body 0 from its start, for spins of less than half a turn.
+double turned(const Bodies& b, const Quat& q0) {
+  const Quat d = b.q[0] * q0.conjugate();
+  return 2.0 * std::atan2(d.z(), d.w());
+}
+}  // namespace
+
+// A planar grain turns only about z, so the interactions see I_zz over its in-plane reach
+// squared: for the sliver, about twice the mass that I_min over the 3-D bounding radius gives.
+TEST(DemIntegrator, PlanarGrainsEffectiveMassIsItsSpinAboutZ) {
+  Bodies b = sliver_grain();
+  const double planar = effective_mass(b, 0);
+  const Eigen::Matrix3d r = b.q[0].toRotationMatrix();
+  double izz = 0.0, reach = 0.0;
+  for (int k = 0; k < 3; ++k) izz += b.inertia[0][k] * r(2, k) * r(2, k);
+  for (const Vec3& v : b.shapes[0].vertices) reach = std::max(reach, (r * v).head<2>().norm());
+  reach += b.radius[0];
+  EXPECT_NEAR(planar, izz / (reach * reach), 1e-12 * planar);
+  b.fixed[0] = 0;
+  const double free = effective_mass(b, 0);
+  std::printf("sliver: planar effective mass / free = %.3g\n", planar / free);
+  EXPECT_GT(planar, 1.5 * free);
+  b.fixed[0] = kFixRotation;
+  EXPECT_EQ(effective_mass(b, 0), b.mass[0]);
+}
+
+// The planar estimate is not optimistic: a spring k at the in-plane reach, the stiffest lever
+// a contact on the grain can have, turns it with omega^2 = k / m_eff, whose leapfrog limit
+// 2 / omega is sqrt(2) x spring_critical_dt (which halves the mass for two moving bodies).
+// Just below that limit the spin stays bounded, just above it grows.
+TEST(DemIntegrator, PlanarGrainsRotationalLimitIsTheEstimates) {
+  const double k = 2.1e5;
+  auto amplitude = [k](double dt) {
+    Bodies b = sliver_grain();
+    const double m_eff = effective_mass(b, 0);
+    const Eigen::Matrix3d r = b.q[0].toRotationMatrix();
+    double izz = 0.0;
+    for (int a = 0; a < 3; ++a) izz += b.inertia[0][a] * r(2, a) * r(2, a);
+    const double stiffness = k * izz / m_eff;  // torque per radian: omega^2 = k / m_eff
+    const Quat q0 = b.q[0];
+    b.omega[0] = Vec3(0.0, 0.0, 1.0);
+    Loads loads;
+    double most = 0.0;
+    for (int n = 0; n < 4000; ++n) {
+      loads.reset(1);
+      loads.torque[0] = Vec3(0.0, 0.0, -stiffness * turned(b, q0));
+      integrate(b, loads, dt);
+      most = std::max(most, std::abs(turned(b, q0)));
+    }
+    return most;
+  };
+  Bodies b = sliver_grain();
+  std::size_t where = 0;
+  const double estimate = spring_critical_dt(b, {k}, 0.0, where);
+  const double limit = std::sqrt(2.0) * estimate;
+  const double below = amplitude(0.98 * limit), above = amplitude(1.02 * limit);
+  std::printf(
+      "planar sliver: estimate %.3g s, spin amplitude at 0.98 / 1.02 x its limit: %.3g / "
+      "%.3g rad\n",
+      estimate, below, above);
+  EXPECT_LT(below, 1e-3);
+  EXPECT_GT(above, 100.0 * below);
+}

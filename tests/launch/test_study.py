@@ -25,6 +25,7 @@ SCENES = sorted(glob.glob(os.path.join(ROOT, "launch", "scenes", "*.toml")) +
                 glob.glob(os.path.join(ROOT, "tests", "scenes", "*.toml")))
 SMALL = os.path.join(ROOT, "tests", "scenes", "hydrofrac_small.toml")
 FULL = os.path.join(ROOT, "launch", "scenes", "hydrofrac.toml")
+COARSE = os.path.join(ROOT, "launch", "scenes", "hydrofrac_coarse.toml")
 BUILD = os.environ.get("PF_BUILD", os.path.join(ROOT, "build"))
 
 
@@ -149,6 +150,33 @@ class Overrides(unittest.TestCase):
         self.assertIn("hs0.23_p240k_s1", {r["name"] for r in full})
         quick = ss.plan(load(SMALL), quick=True)
         self.assertEqual(len(quick), 10)
+
+    def test_a_base_too_coarse_for_the_resolution_pair_gets_a_finer_one(self):
+        with contextlib.redirect_stderr(io.StringIO()) as err:
+            full = ss.plan(load(COARSE), quick=False)
+        self.assertEqual(len(full), 44)
+        pair = [r for r in full if r["group"] == "resolution"]
+        self.assertEqual([r["name"] for r in pair], ["hs0.23_p240k_s1_dx0.5",
+                                                     "hs0.04_p240k_s1_dx0.5"])
+        self.assertIn("no resolution pair at 2 dx", err.getvalue())
+        # 8.33e-9 m^2 against the least of dx 1.6 mm at tau 0.55: (0.05 / 6) (1.6 mm)^2
+        with self.assertRaisesRegex(ss.StudyError, "least is 2.13e-08"):
+            ss.scaled_lattice(load(COARSE), 2)
+        # twice as fine: the seed's own lattice, where the permeability is gamma 0.8's again
+        fine, seed = load(COARSE), load(FULL)
+        ss.scaled_lattice(fine, 0.5)
+        for key in ("dx",):
+            self.assertAlmostEqual(fine["fluid"]["lattice"][key], seed["fluid"]["lattice"][key])
+        self.assertAlmostEqual(fine["run"]["dt"], seed["run"]["dt"])
+        self.assertEqual(fine["solid"]["substeps"], seed["solid"]["substeps"])
+        back = load(FULL)
+        ss.scaled_lattice(back, 1)
+        self.assertAlmostEqual(fine["fluid"]["lattice"]["channel_permeability"] /
+                               back["fluid"]["lattice"]["channel_permeability"], 1.0)
+        bad = load(COARSE)
+        bad["solid"]["substeps"] = 6
+        with self.assertRaisesRegex(ss.StudyError, "solid.substeps"):
+            ss.scaled_lattice(bad, 0.5)
 
     def test_written_scenes_read_back_and_pass_the_solvers_checks(self):
         with tempfile.TemporaryDirectory() as d:
