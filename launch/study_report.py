@@ -147,8 +147,20 @@ def _fmt(s, scale=1.0, unit=""):
     return f"{s['mean'] * scale:.3g}{std}{unit} (n={s['n']}{extra})"
 
 
+def welch_p(a, b):
+    """Two-sided p-value of Welch's t-test that the two cells' means are equal (None below two
+    runs in either, or with no spread at all)."""
+    if not (a and b) or a["std"] is None or b["std"] is None:
+        return None
+    if a["std"] == 0.0 and b["std"] == 0.0:
+        return None
+    from scipy import stats as st
+    return float(st.ttest_ind_from_stats(a["mean"], a["std"], a["n"], b["mean"], b["std"],
+                                         b["n"], equal_var=False).pvalue)
+
+
 def _compare(cells, key, hi, lo, want_hi_lower):
-    """Per dp: (p, stats hi, stats lo, holds or None)."""
+    """Per dp: (p, stats hi, stats lo, holds or None, Welch p-value or None)."""
     out = []
     for p in sorted({c["pressure_pa"] for c in cells}):
         a = next((c[key] for c in cells if c["h_s"] == hi and c["pressure_pa"] == p), None)
@@ -156,29 +168,46 @@ def _compare(cells, key, hi, lo, want_hi_lower):
         holds = None
         if a and b and a["mean"] is not None and b["mean"] is not None:
             holds = a["mean"] < b["mean"] if want_hi_lower else a["mean"] > b["mean"]
-        out.append((p, a, b, holds))
+        out.append((p, a, b, holds, welch_p(a, b) if holds is not None else None))
     return out
 
 
+def _significance(pv):
+    if pv is None:
+        return ""
+    return f" (Welch p = {pv:.2g}{', significant at 5 %' if pv < 0.05 else ''})"
+
+
 def _overall(comp):
-    judged = [h for *_, h in comp if h is not None]
+    judged = [h for _, _, _, h, _ in comp if h is not None]
     if not judged:
         return "UNDETERMINED (no values)"
     word = "HOLDS" if all(judged) else "DOES NOT HOLD"
+    significant = sum(1 for *_, h, pv in comp if h and pv is not None and pv < 0.05)
     return f"{word} (at {sum(judged)} of {len(judged)} dp with values" + (
-        f"; {len(comp) - len(judged)} dp without)" if len(judged) < len(comp) else ")")
+        f"; {len(comp) - len(judged)} dp without" if len(judged) < len(comp) else "") + (
+        f"; Welch p < 0.05 at {significant} of the {sum(judged)})")
 
 
 def slope(rows, h):
-    """Least-squares slope of the shear fraction (%) against dp (per 100 kPa) over the runs."""
+    """Least-squares slope of the shear fraction (%) against dp (per 100 kPa) over the runs,
+    the number of runs, and the two-sided p-value that the slope is 0 (None below 3 runs)."""
     pts = [(r["pressure_pa"] / 1e5, 100 * r["shear_fraction"]) for r in rows
            if r["group"] == "main" and r["h_s"] == h and r["status"] == "ok"
            and r["shear_fraction"] is not None]
     if len({x for x, _ in pts}) < 2:
-        return None, len(pts)
+        return None, len(pts), None
     x, y = np.array(pts).T
     dx = x - x.mean()  # centred sums: an exactly flat series gives exactly 0
-    return float(dx @ (y - y.mean()) / (dx @ dx)), len(pts)
+    b = float(dx @ (y - y.mean()) / (dx @ dx))
+    pv = None
+    if len(pts) > 2:
+        from scipy import stats as st
+        resid = y - y.mean() - b * dx
+        dof = len(pts) - 2
+        se = float(np.sqrt(resid @ resid / dof / (dx @ dx)))
+        pv = float(2 * st.t.sf(abs(b) / se, dof)) if se > 0 else (0.0 if b else 1.0)
+    return b, len(pts), pv
 
 
 def trends(rows, cells, appb):
@@ -193,20 +222,23 @@ def trends(rows, cells, appb):
                f"(2) shear fraction higher for h_s {hi:g}"))
     for key, hi_lower, name, unit, title in checks:
         comp = _compare(cells, key, hi, lo, hi_lower)
-        doc[name] = [{"pressure_pa": p, "holds": h} for p, _, _, h in comp]
+        doc[name] = [{"pressure_pa": p, "holds": h, "welch_p": pv} for p, _, _, h, pv in comp]
         lines.append(f"{title}: {_overall(comp)}")
-        for p, a, b, h in comp:
+        for p, a, b, h, pv in comp:
             verdict = "holds" if h else "undetermined" if h is None else "does not hold"
             lines.append(f"    {p / 1e3:g} kPa: {_fmt(a, *unit) if a else 'n/a'} vs "
-                         f"{_fmt(b, *unit) if b else 'n/a'} -> {verdict}")
+                         f"{_fmt(b, *unit) if b else 'n/a'} -> {verdict}{_significance(pv)}")
     doc["shear_slope_percent_per_100kpa"] = {}
+    doc["shear_slope_p"] = {}
     for h in (hi, lo):
-        s, n = slope(rows, h)
+        s, n, pv = slope(rows, h)
         doc["shear_slope_percent_per_100kpa"][str(h)] = s
+        doc["shear_slope_p"][str(h)] = pv
         lines.append(f"    rising with dp, h_s {h:g}: " + (
             f"slope {s:+.3g} % per 100 kPa over {n} runs -> "
-            f"{'rises' if s > 0 else 'does not rise'}" if s is not None
-            else f"undetermined ({n} runs)"))
+            f"{'rises' if s > 0 else 'does not rise'}"
+            + (f" (p = {pv:.2g} that it is flat)" if pv is not None else "")
+            if s is not None else f"undetermined ({n} runs)"))
     lines.append("(3) App. B, seed at 240 kPa: shear 53.33 % (h_s 0.23) vs 25 % (h_s 0.04)")
     for a in appb:
         f, c = a["fine"], a["coarse"]

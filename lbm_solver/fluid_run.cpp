@@ -247,13 +247,20 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     const std::size_t n_particles = particles.ids().size();
     const std::int64_t first =
         options.resume.empty() ? 0 : load_state(options, *model, writer, probes, n_particles, s);
+    // The ghost cells of step n + 1 depend only on the populations step n leaves (and the
+    // ramp at (n + 1) dt, the coupler's time of that step): they are filled while the solid
+    // computes its step n, and here only before the first step of this process.
+    auto fill_ghosts = [&](std::int64_t step) {
+      if (fluid.pressure_ramp > 0.0)
+        model->set_pressure_ramp(
+            std::min(1.0, static_cast<double>(step) * scene.run.dt / fluid.pressure_ramp));
+      model->apply_boundaries();
+    };
     for (std::int64_t n = first;; ++n) {
       const porefrac::step_t cmd = session.next_step(n);
       if (cmd.command == porefrac::step_t::CHECKPOINT)
         save_state(options, n, *model, writer, probes, s);
-      if (fluid.pressure_ramp > 0.0)
-        model->set_pressure_ramp(std::min(1.0, cmd.time / fluid.pressure_ramp));
-      model->apply_boundaries();
+      if (n == first) fill_ghosts(n);
       if (cmd.command == porefrac::step_t::FINISH) {
         writer.write(n, cmd.time, model->fields(output_window(fluid)));
         probes.write(cmd.time, *model);
@@ -300,6 +307,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
                    make_hydro(ep.run_id(), n, particles.ids(), published, units));
       session.done(
           n, transport::checksum_bytes(published.data(), published.size() * sizeof(LinkLoad)));
+      fill_ghosts(n + 1);
     }
   } catch (const process::RunAborted&) {
     throw;

@@ -2,7 +2,7 @@
 # As root it installs what is missing; otherwise it prints the one apt-get line to run.
 PF_PACKAGES="cmake g++ make liblcm-dev liblcm-bin libeigen3-dev libhdf5-dev libgtest-dev \
 libtomlplusplus-dev libcgal-dev iproute2 util-linux python3 python3-h5py python3-matplotlib \
-python3-networkx parallel"
+python3-networkx python3-scipy parallel"
 
 pf_ensure_deps() {
   local missing=() p

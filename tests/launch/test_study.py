@@ -168,7 +168,7 @@ class Overrides(unittest.TestCase):
         for key in ("dx",):
             self.assertAlmostEqual(fine["fluid"]["lattice"][key], seed["fluid"]["lattice"][key])
         self.assertAlmostEqual(fine["run"]["dt"], seed["run"]["dt"])
-        self.assertEqual(fine["solid"]["substeps"], seed["solid"]["substeps"])
+        self.assertEqual(fine["solid"]["substeps"] * 4, load(COARSE)["solid"]["substeps"])
         back = load(FULL)
         ss.scaled_lattice(back, 1)
         self.assertAlmostEqual(fine["fluid"]["lattice"]["channel_permeability"] /
@@ -226,6 +226,22 @@ def analysis(q_m, shear, total):
                          "shear_fraction": shear / total if total else None},
             "first_break_time": 1e-4, "breakthrough_time": None, "isolated_cracks": 1,
             "branches": 2, "fracture_length": {"total": 0.1, "main": 0.08}}
+
+
+def welch_reference(m1, v1, n1, m2, v2, n2):
+    """Welch's two-sided p-value from the t density integrated numerically (Simpson, in u = 1/t
+    over the tail), independent of the library the report uses."""
+    a, b = v1 / n1, v2 / n2
+    t = abs(m1 - m2) / math.sqrt(a + b)
+    nu = (a + b) ** 2 / (a * a / (n1 - 1) + b * b / (n2 - 1))
+    c = math.gamma((nu + 1) / 2) / (math.sqrt(nu * math.pi) * math.gamma(nu / 2))
+
+    def g(u):  # density at 1 / u, times 1 / u^2
+        return 0.0 if u == 0 else c * (1 + 1 / (u * u * nu)) ** (-(nu + 1) / 2) / (u * u)
+
+    n, h = 20000, 1 / t / 20000
+    tail = h / 3 * sum((1 if k in (0, n) else 4 if k % 2 else 2) * g(k * h) for k in range(n + 1))
+    return 2 * tail
 
 
 class Report(unittest.TestCase):
@@ -289,6 +305,13 @@ class Report(unittest.TestCase):
             # slope = Sxy / Sxx = 45 / 1.08
             self.assertAlmostEqual(t["shear_slope_percent_per_100kpa"]["0.23"], 45 / 1.08)
             self.assertIsNone(t["shear_slope_percent_per_100kpa"]["0.04"])  # one dp
+            # residuals -25, 0, 25, 0: t = slope / se = sqrt(3) on 2 degrees of freedom, whose
+            # two-sided tail is 1 - t / sqrt(2 + t^2) = 1 - sqrt(3 / 5)
+            self.assertAlmostEqual(t["shear_slope_p"]["0.23"], 1 - math.sqrt(3 / 5))
+            # Welch at 180 kPa, q_m 1.4 +- sqrt(0.08) (n 2) against 2.5 +- sqrt(0.5) (n 2)
+            self.assertAlmostEqual(t["qm_lower_for_higher_hs"][0]["welch_p"],
+                                   welch_reference(1.4, 0.08, 2, 2.5, 0.5, 2), places=6)
+            self.assertIsNone(t["qm_lower_for_higher_hs"][1]["welch_p"])  # no value at 300 kPa
             self.assertTrue(t["appendix_b_shear_higher_for_higher_hs"])
             ab = {a["h_s"]: a for a in doc["appendix_b"]}
             self.assertEqual(ab[0.23]["coarse"]["name"], "hs0.23_p300k_s1")
