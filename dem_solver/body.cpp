@@ -48,6 +48,13 @@ void Bodies::add_spheropolyhedron(int identifier, const Polyhedron& core, double
   q.push_back(Quat(axes).normalized());
 }
 
+double Bodies::inertia_about_z(std::size_t i) const {
+  const Eigen::Matrix3d r = q[i].toRotationMatrix();
+  double izz = 0.0;
+  for (int k = 0; k < 3; ++k) izz += inertia[i][k] * r(2, k) * r(2, k);
+  return izz;
+}
+
 Vec3 Bodies::angular_momentum(std::size_t i) const {
   const Eigen::Matrix3d rot = q[i].toRotationMatrix();
   return rot * inertia[i].cwiseProduct(rot.transpose() * omega[i]);

@@ -51,6 +51,9 @@ struct Bodies {
   }
   // Angular momentum (world) of body i.
   Vec3 angular_momentum(std::size_t i) const;
+  // Moment of inertia of body i about the world's z axis through its centre (what an in-plane
+  // body spins with).
+  double inertia_about_z(std::size_t i) const;
 };
 
 // Accumulated loads for one substep.

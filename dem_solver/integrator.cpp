@@ -50,9 +50,7 @@ void integrate(Bodies& b, const Loads& loads, double dt) {
     const Vec3& inertia = b.inertia[i];
     const bool isotropic = inertia.x() == inertia.y() && inertia.y() == inertia.z();
     if ((fix & kFixTilt) && !(fix & kFixRotation)) {  // spins about z only
-      const Eigen::Matrix3d r = b.q[i].toRotationMatrix();
-      double izz = 0.0;
-      for (int k = 0; k < 3; ++k) izz += inertia[k] * r(2, k) * r(2, k);
+      const double izz = b.inertia_about_z(i);
       b.omega[i] = Vec3(0.0, 0.0, b.omega[i].z() + loads.torque[i].z() / izz * dt);
       b.q[i] = (turn(b.omega[i] * dt) * b.q[i]).normalized();
       continue;

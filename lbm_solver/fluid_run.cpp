@@ -307,14 +307,10 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
                    make_hydro(ep.run_id(), n, particles.ids(), published, units));
       session.done(
           n, transport::checksum_bytes(published.data(), published.size() * sizeof(LinkLoad)));
-      if (coupled) {  // on one thread, so that the solid keeps a core
-        const int threads = omp_get_max_threads();
-        omp_set_num_threads(1);
-        fill_ghosts(n + 1);
-        omp_set_num_threads(threads);
-      } else {
-        fill_ghosts(n + 1);
-      }
+      const int threads = omp_get_max_threads();
+      if (coupled) omp_set_num_threads(1);  // the solid, computing now, keeps a core
+      fill_ghosts(n + 1);
+      omp_set_num_threads(threads);
     }
   } catch (const process::RunAborted&) {
     throw;

@@ -10,16 +10,15 @@ namespace porefrac::dem {
 double effective_mass(const Bodies& b, std::size_t i) {
   const std::uint8_t fix = b.fixed[i];
   if (fix & kFixRotation) return b.mass[i];
-  if (!(fix & kFixTilt) || !(fix & kFixZ) || b.is_sphere(i))
+  if (!(fix & kFixTilt) || b.is_sphere(i))
     return std::min(b.mass[i], b.inertia[i].minCoeff() / (b.bound[i] * b.bound[i]));
-  // In-plane motion: the only rotation is about z, whose lever arms lie in the plane.
+  // No tilt (as the integrator has it): the only rotation is about z, with in-plane lever arms.
   const Eigen::Matrix3d r = b.q[i].toRotationMatrix();
-  double izz = 0.0, reach2 = 0.0;
-  for (int k = 0; k < 3; ++k) izz += b.inertia[i][k] * r(2, k) * r(2, k);
+  double reach2 = 0.0;
   for (const Vec3& v : b.shapes[b.shape[i]].vertices)
     reach2 = std::max(reach2, (r * v).head<2>().squaredNorm());
   const double reach = std::sqrt(reach2) + b.radius[i];
-  return std::min(b.mass[i], izz / (reach * reach));
+  return std::min(b.mass[i], b.inertia_about_z(i) / (reach * reach));
 }
 
 double spring_critical_dt(const Bodies& b, const std::vector<double>& k, double zeta,

@@ -66,8 +66,8 @@ using EffectReader = EffectBuilder (*)(const scene::TableReader& t, const scene:
 
 // Smallest mass an interaction sees on body i: the mass, or I_min / r^2 for an off-centre load
 // at the bounding radius (rotational stiffness), whichever is smaller. A body that cannot turn
-// has its mass; one in in-plane motion (kFixZ | kFixTilt) turns only about z, so I_zz over its
-// in-plane reach squared.
+// has its mass; one that cannot tilt (kFixTilt, as a sample's in-plane grains) turns only about
+// z, so I_zz over its in-plane reach squared.
 double effective_mass(const Bodies& b, std::size_t i);
 
 // Largest stable leapfrog substep for per-body stiffness k (Gershgorin bound, reduced mass of

@@ -163,11 +163,8 @@ TEST(DemIntegrator, PlanarGrainsRotationalLimitIsTheEstimates) {
   const double k = 2.1e5;
   auto amplitude = [k](double dt) {
     Bodies b = sliver_grain();
-    const double m_eff = effective_mass(b, 0);
-    const Eigen::Matrix3d r = b.q[0].toRotationMatrix();
-    double izz = 0.0;
-    for (int a = 0; a < 3; ++a) izz += b.inertia[0][a] * r(2, a) * r(2, a);
-    const double stiffness = k * izz / m_eff;  // torque per radian: omega^2 = k / m_eff
+    const double stiffness =
+        k * b.inertia_about_z(0) / effective_mass(b, 0);  // torque per radian: omega^2 = k / m_eff
     const Quat q0 = b.q[0];
     b.omega[0] = Vec3(0.0, 0.0, 1.0);
     Loads loads;
