@@ -79,6 +79,17 @@ void Boundaries::apply(Grid<T>& g, double ramp) const {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(links.size());
     bool ramps = false;
     if constexpr (requires { C::ramped(0.0, 0.0); }) ramps = ramp < 1.0;
+    // Link i, its value ramped where the condition ramps (a copy only then).
+    auto one = [&](std::ptrdiff_t i, auto&... cache) {
+      if constexpr (requires { C::ramped(0.0, 0.0); })
+        if (ramps) {
+          GhostLink l = links[i];
+          l.value = C::ramped(l.value, ramp);
+          C::apply(g, l, cache...);
+          return;
+        }
+      C::apply(g, links[i], cache...);
+    };
     if constexpr (requires { typename C::Cache; }) {
       // A ghost cell's links come one after another and read the same interior cell: each
       // thread keeps that cell's moments over its run of links (reset for every fill).
@@ -86,26 +97,11 @@ void Boundaries::apply(Grid<T>& g, double ramp) const {
       {
         typename C::Cache cache;
 #pragma omp for schedule(static)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
-          GhostLink l = links[i];
-          if constexpr (requires { C::ramped(0.0, 0.0); })
-            if (ramps) l.value = C::ramped(l.value, ramp);
-          C::apply(g, l, cache);
-        }
+        for (std::ptrdiff_t i = 0; i < n; ++i) one(i, cache);
       }
     } else {
 #pragma omp parallel for schedule(static) if (links.size() > kSerial)
-      for (std::ptrdiff_t i = 0; i < n; ++i) {
-        if constexpr (requires { C::ramped(0.0, 0.0); }) {
-          if (ramps) {
-            GhostLink l = links[i];
-            l.value = C::ramped(l.value, ramp);
-            C::apply(g, l);
-            continue;
-          }
-        }
-        C::apply(g, links[i]);
-      }
+      for (std::ptrdiff_t i = 0; i < n; ++i) one(i);
     }
   });
 }
