@@ -3,6 +3,7 @@ add_library(porefrac_lbm_lib
   boundary.cpp
   polyhedron.cpp
   coverage.cpp
+  dormant.cpp
   collide_stream.cpp
   fields.cpp
   interior_inertia.cpp

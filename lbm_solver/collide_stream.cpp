@@ -57,6 +57,7 @@ struct Solids {
   std::vector<LinkLoad>& loads;
   double tau;
   SolidWeight weight;
+  bool asleep(std::size_t c) const { return !cov.asleep.empty() && cov.asleep[c]; }
   // The collision of one covered cell (cov.slot[c] >= 0) from its fluid update.
   template <class T>
   PF_INLINE void collide(std::size_t c, int i, int j, int k, const T* fi, const T* delta, T rho,
@@ -76,6 +77,7 @@ bool mixed_cells(Grid<T>& g, int j, int k, int x0, int x1, const Kernel<T, Op>& 
   bool ok = true;
   std::size_t c = g.index(x0, j, k);
   for (int i = x0; i < x1; ++i, ++c) {
+    if (solids.asleep(c)) continue;
     T fi[kQ], delta[kQ], rho, m[3], u[3];
     PF_UNROLL for (int q = 0; q < kQ; ++q) fi[q] = g.f[q * g.cells + c - g.offset[q]];
     moments(fi, rho, m);
@@ -125,6 +127,12 @@ template <class V, class T, class Op, bool Forced, bool HasSolid, class Solids>
   // the cell-by-cell tail, so they are stored normally.
   const int whole = g.nx / W * W, streamed = g.nx / Grid<T>::kLead * Grid<T>::kLead;
   for (int x = 0; x < whole; x += W) {
+    // Cells inside static solids that sleep (dormant.hpp) do so by whole cache lines: their
+    // vectors are skipped (their sources still fetched ahead, for the vectors after them).
+    if (HasSolid && solids.asleep(c0 + x)) {
+      PF_UNROLL for (int q = 0; q < kQ; ++q) __builtin_prefetch(src[q] + x + kAhead);
+      continue;
+    }
     const bool nt = x < streamed;
     auto put = [&](int q, V v) __attribute__((always_inline)) {
       if (nt)

@@ -240,14 +240,15 @@ void with_margin(const Grid<T>& g, const ParticleMotion& m, std::int32_t index,
 }
 
 // Column c's new area in each layer n of links (overlap height[n]), written where the gamma
-// changes, into the merged links too.
+// changes, into the merged links too; changes gets the cells whose gamma changed class.
 void set_column(std::size_t c, double area, const std::vector<double>& height, std::size_t nc,
                 std::vector<Link>& links, const std::vector<std::uint32_t>& position,
-                std::vector<Link>& merged) {
+                std::vector<Link>& merged, std::vector<std::size_t>& changes) {
   for (std::size_t n = 0; n < height.size(); ++n) {
     const double gamma = area > 0.0 ? std::min(1.0, area * height[n]) : 0.0;
     Link& l = links[n * nc + c];
     if (gamma == l.gamma) continue;
+    if (gamma_class(gamma) != gamma_class(l.gamma)) changes.push_back(l.cell);
     l.gamma = gamma;
     merged[position[n * nc + c]].gamma = gamma;
   }
@@ -260,7 +261,7 @@ void set_column(std::size_t c, double area, const std::vector<double>& height, s
 template <class T>
 bool keep_columns(const Grid<T>& g, const UprightPrism& u, PrismLayout& layout,
                   std::vector<Link>& links, const std::vector<std::uint32_t>& position,
-                  std::vector<Link>& merged) {
+                  std::vector<Link>& merged, std::vector<std::size_t>& changes) {
   thread_local std::vector<PrismColumn> exact;
   thread_local std::vector<int> layers;
   thread_local std::vector<double> area, height;
@@ -275,7 +276,7 @@ bool keep_columns(const Grid<T>& g, const UprightPrism& u, PrismLayout& layout,
   const bool same_heights = height == layout.height;
   for (std::size_t col = 0; col < nc; ++col) {
     if (same_heights && area[col] == layout.columns[col].area) continue;
-    set_column(col, area[col], height, nc, links, position, merged);
+    set_column(col, area[col], height, nc, links, position, merged, changes);
     layout.columns[col].area = area[col];
   }
   layout.height.swap(height);
@@ -343,13 +344,15 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
   cov.kept_cells.assign(p.size(), 0);
   cov.by_columns.assign(p.size(), 0);
   cov.layout.resize(p.size());
+  cov.gamma_class_changes.resize(p.size());
 #pragma omp parallel for schedule(dynamic, 4) if (np > 8)
   for (long pi = 0; pi < np; ++pi) {
+    cov.gamma_class_changes[pi].clear();
     // An upright prism whose base stays within its kept squares: only the squares' areas, once
     // for all layers (the grains of a pseudo-2D slab span all of them).
-    if (UprightPrism u;
-        same_sources && !cov.layout[pi].layers.empty() && upright_prism(p[pi], u) &&
-        keep_columns(g, u, cov.layout[pi], cov.scratch[pi], cov.position[pi], cov.links)) {
+    if (UprightPrism u; same_sources && !cov.layout[pi].layers.empty() && upright_prism(p[pi], u) &&
+                        keep_columns(g, u, cov.layout[pi], cov.scratch[pi], cov.position[pi],
+                                     cov.links, cov.gamma_class_changes[pi])) {
       cov.kept_cells[pi] = cov.by_columns[pi] = 1;
       continue;
     }
@@ -376,10 +379,18 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
     const std::vector<Link>& now = cov.scratch[pi];
     const std::vector<Link>& before = cov.fresh[pi];  // the same cells (kept)
     const std::uint32_t* at = cov.position[pi].data();
-    for (std::size_t n = 0; n < now.size(); ++n)  // a grain's inner cells stay at 1
-      if (now[n].gamma != before[n].gamma) cov.links[at[n]].gamma = now[n].gamma;
+    for (std::size_t n = 0; n < now.size(); ++n) {  // a grain's inner cells stay at 1
+      if (now[n].gamma == before[n].gamma) continue;
+      cov.links[at[n]].gamma = now[n].gamma;
+      if (gamma_class(now[n].gamma) != gamma_class(before[n].gamma))
+        cov.gamma_class_changes[pi].push_back(now[n].cell);
+    }
   }
+  cov.merged = !in_place;
   if (in_place) return;
+  if (cov.statics_changed)
+    cov.static_cores = std::any_of(static_links.begin(), static_links.end(),
+                                   [](const Link& l) { return l.gamma == 1.0; });
   cov.statics_changed = false;
   cov.static_count = static_links.size();
   // Every source (the static links, then each particle's) is in cell order; the merge puts

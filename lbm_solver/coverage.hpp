@@ -57,7 +57,20 @@ struct Coverage {
   // Set by whoever changes the static links that cover() gets; cover() then merges anew.
   bool statics_changed = true;
   std::size_t static_count = 0;  // static links of the last merge
+  // What the cells left out of the update (dormant.hpp) need: whether the last cover() merged,
+  // and else, per particle, the cells where one of its gammas changed between 0, 1 and neither.
+  bool merged = true;
+  bool static_cores = false;  // some static link has gamma 1 (of the last merge)
+  std::vector<std::vector<std::size_t>> gamma_class_changes;
+  std::vector<std::uint8_t> solid_core;  // per grid cell: one link of gamma > 0, of gamma 1
+  std::vector<std::uint8_t> asleep;      // per grid cell: not updated (empty: none)
+  std::size_t asleep_count = 0;
 };
+
+// 0, 1, or 2 for neither: a cell's links of these classes decide whether it may sleep.
+inline int gamma_class(double gamma) {
+  return gamma == 0.0 ? 0 : gamma == 1.0 ? 1 : 2;
+}
 
 inline constexpr std::uint32_t kNoLoad = 0xffffffffu;  // Coverage::load_of of a static link
 

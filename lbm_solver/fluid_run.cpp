@@ -93,6 +93,15 @@ void print_channels(const FluidSpec& f, double channel_cells) {
             << "channel permeability)\n";
 }
 
+// How many cells the first update leaves out (fluid.lattice.solid_interiors).
+void report_asleep(const FluidModel& model, const FluidSpec& fluid) {
+  if (model.asleep_cells() == 0) return;
+  const double cells = static_cast<double>(fluid.cells[0]) * fluid.cells[1] * fluid.cells[2];
+  std::cout << "fluid: " << model.asleep_cells() << " cells inside static solids ("
+            << 100.0 * static_cast<double>(model.asleep_cells()) / cells
+            << " %) are left out of the update (solid_interiors = \"update\" updates them)\n";
+}
+
 // The imprint of a particle is redone every step: a surface that moves half a cell or more in one
 // step skips cells, and its lattice speed is far beyond the compressibility bound long before.
 constexpr double kMostCellsPerStep = 0.5;
@@ -238,6 +247,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
                 << psm_permeability(fluid.solids[i].gamma, fluid.solid_weight(), fluid.dx)
                 << " m^2)\n";
   std::cout << "fluid: " << model->boundary_links() << " boundary links\n";
+
   try {  // an output that cannot be written is reported to the coupler
     FieldWriter writer(options.out, output_window(fluid), fluid.dx);
     ProbeWriter probes(options.out, fluid.probes, units);
@@ -283,6 +293,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
         }
         model->set_particles(particles.motion());
       }
+      if (n == first) report_asleep(*model, fluid);
       if (n == 0 || due(n, fluid.output_every))
         writer.write(n, cmd.time, model->fields(output_window(fluid)));
       if (due(n, fluid.probe_every)) probes.write(cmd.time, *model);

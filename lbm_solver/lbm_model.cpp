@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dormant.hpp"
 #include "psm_cell.hpp"
 
 namespace porefrac::lbm {
@@ -25,6 +26,7 @@ class Model final : public FluidModel {
   void set_particles(const std::vector<ParticleMotion>& p) override {
     particles_ = p;
     cover(grid_, fixed_links_, particles_, s_.sampling_depth, cov_);
+    update_asleep(grid_, s_.dormancy, cov_, link_loads_, false);
   }
   void set_channels(const porefrac::bonds_t& bonds, double gamma) override {
     channels_ = flow_channels(grid_, bonds, s_.units, gamma);
@@ -91,6 +93,7 @@ class Model final : public FluidModel {
   std::string locate_blowup() const override { return lbm::locate_blowup(grid_, s_.units.dx); }
   std::size_t boundary_links() const override { return boundaries_.links(); }
   std::size_t partially_saturated_cells() const override { return cov_.slot_cells.size(); }
+  std::size_t asleep_cells() const override { return cov_.asleep_count; }
   void interior_fluid(std::vector<InteriorFluid>& out) const override {
     out.assign(particles_.size(), InteriorFluid{});
     for (const Link& l : cov_.links) {
@@ -119,6 +122,7 @@ class Model final : public FluidModel {
     if (grid_.f.size() != size)
       throw io::CheckpointError("checkpoint lattice has " + std::to_string(grid_.f.size()) +
                                 " populations, the scene " + std::to_string(size));
+    update_asleep(grid_, s_.dormancy, cov_, link_loads_, true);  // both copies from f
   }
 
  private:
@@ -130,6 +134,7 @@ class Model final : public FluidModel {
     sort_static_links(fixed_links_);
     cov_.statics_changed = true;
     cover(grid_, fixed_links_, particles_, s_.sampling_depth, cov_);
+    update_asleep(grid_, s_.dormancy, cov_, link_loads_, true);
     if (channel_drag_) index_grains();
   }
   // A wall link of a covered cell bounces as a wall that slides with the cell's solids (their
@@ -271,6 +276,10 @@ ModelSetup model_setup(const FluidScene& scene) {
         FaceRegion{in.face, {in.lo[0], in.lo[1]}, {in.hi[0], in.hi[1]}, in.condition});
   s.sampling_depth = f.sampling_depth;
   s.single_precision = f.precision == "single";
+  s.dormancy.which = f.solid_interiors;
+  for (int a = 0; a < 3; ++a)
+    s.dormancy.wrap[a] = std::holds_alternative<Periodic>(f.faces[2 * a]) &&
+                         std::holds_alternative<Periodic>(f.faces[2 * a + 1]);
   for (const auto& solid : f.solids)
     s.static_solids.emplace_back(static_distance(solid, f.dx), solid.gamma);
   return s;

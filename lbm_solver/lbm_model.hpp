@@ -7,6 +7,7 @@
 
 #include "boundary.hpp"
 #include "collide_stream.hpp"
+#include "dormant.hpp"
 #include "fields.hpp"
 #include "flow_channels.hpp"
 #include "run/state_file.hpp"
@@ -46,6 +47,8 @@ class FluidModel {
   virtual std::string locate_blowup() const = 0;
   virtual std::size_t boundary_links() const = 0;
   virtual std::size_t partially_saturated_cells() const = 0;
+  // Cells inside solids that the update leaves out (dormant.hpp).
+  virtual std::size_t asleep_cells() const = 0;
   // The fluid inside each particle's imprint of the last set_particles (lattice units): its mass
   // (sum of the cells' solid fractions) and inertia tensor about the particle's centre.
   virtual void interior_fluid(std::vector<InteriorFluid>& out) const = 0;
@@ -61,6 +64,7 @@ struct ModelSetup {  // lattice units
   int sampling_depth = 2;
   scene::LatticeUnits units{1.0, 1.0, 1.0};
   bool single_precision = false;
+  Dormancy dormancy;
   std::vector<std::pair<SignedDistance, double>> static_solids;  // distance, gamma
 };
 

@@ -51,7 +51,7 @@ class Triad {
   std::vector<double> a_, b_, c_;
 };
 
-enum class Solids { kNone, kSpheres, kGrains };
+enum class Solids { kNone, kSpheres, kGrains, kBlocks, kBlocksUpdated };
 
 struct Case {
   std::string name;
@@ -99,8 +99,21 @@ SignedDistance channels() {  // negative outside the grains' squares
   };
 }
 
+// Static blocks 26 cells square through the whole depth on a 32-cell pitch (66 % of the cells),
+// whose interiors sleep (dormant.hpp): the fluid cells and the blocks' rims are updated.
+SignedDistance blocks() {
+  return [](const double x[3]) {
+    double d = -1e300;
+    for (int a = 0; a < 2; ++a) {
+      const double u = x[a] - 32.0 * std::floor(x[a] / 32.0);
+      d = std::max(d, std::abs(u - 16.0) - 13.0);
+    }
+    return d;
+  };
+}
+
 struct Result {
-  double mlups, mean, gbs, triad, ratio, step, covered;  // covered: fraction of cells
+  double mlups, mean, gbs, triad, ratio, step, covered, asleep;  // fractions of the cells
 };
 
 Result run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, Triad& triad) {
@@ -114,6 +127,9 @@ Result run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, T
   s.single_precision = c.single;
   for (auto& f : s.boundaries.faces) f = Periodic{};
   if (c.solids == Solids::kGrains) s.static_solids.emplace_back(channels(), 0.8);
+  if (c.solids == Solids::kBlocks || c.solids == Solids::kBlocksUpdated)
+    s.static_solids.emplace_back(blocks(), 1.0);
+  if (c.solids == Solids::kBlocksUpdated) s.dormancy.which = SolidInteriors::kUpdate;
   auto m = make_model(s);
   const double cells = static_cast<double>(nx) * ny * nz;
   const ConvexPolyhedron core = box_polyhedron(kGrain / 2, kGrain / 2, nz / 2.0);
@@ -123,6 +139,7 @@ Result run_case(const Case& c, int nx, int ny, int nz, int steps, int threads, T
                                             : std::vector<ParticleMotion>{};
   m->set_particles(p);
   out.covered = m->partially_saturated_cells() / cells;
+  out.asleep = m->asleep_cells() / cells;
   std::vector<LinkLoad> loads;
   const std::size_t n_particles = p.size();
   for (int n = 0; n < 3; ++n) {  // warm-up: page in both grids
@@ -186,12 +203,15 @@ int main(int argc, char** argv) {
                  "run only the cases whose name contains it)\n");
     return 2;
   }
-  const std::vector<Case> cases = {{"bgk double", Bgk{}, false, Solids::kNone},
-                                   {"trt double", Trt{}, false, Solids::kNone},
-                                   {"bgk single", Bgk{}, true, Solids::kNone},
-                                   {"bgk double, 30% psm", Bgk{}, false, Solids::kSpheres},
-                                   {"trt double, 30% psm", Trt{}, false, Solids::kSpheres},
-                                   {"bgk double, grains", Bgk{}, false, Solids::kGrains}};
+  const std::vector<Case> cases = {
+      {"bgk double", Bgk{}, false, Solids::kNone},
+      {"trt double", Trt{}, false, Solids::kNone},
+      {"bgk single", Bgk{}, true, Solids::kNone},
+      {"bgk double, 30% psm", Bgk{}, false, Solids::kSpheres},
+      {"trt double, 30% psm", Trt{}, false, Solids::kSpheres},
+      {"bgk double, grains", Bgk{}, false, Solids::kGrains},
+      {"bgk double, blocks", Bgk{}, false, Solids::kBlocks},
+      {"bgk double, blocks all", Bgk{}, false, Solids::kBlocksUpdated}};
   std::printf(
       "lattice %d x %d x %d, %d steps, %d repetitions, D3Q15; kernel traffic counted as 240 "
       "B/update (double) or 120 B (single): two grids, pull, non-temporal stores\n"
@@ -217,6 +237,13 @@ int main(int argc, char** argv) {
           "grains and channels: %.2f x\n",
           median_mlups(results[3]) / median_mlups(results[0]),
           median_mlups(results[5]) / median_mlups(results[0]));
+    if (chosen(0) && chosen(6))
+      std::printf(
+          "  static blocks on %.0f %% of the cells, %.0f %% asleep: %.2f x the pure-fluid rate "
+          "over all cells, %.2f x over the cells updated\n",
+          100.0 * results[6][0].covered, 100.0 * results[6][0].asleep,
+          median_mlups(results[6]) / median_mlups(results[0]),
+          median_mlups(results[6]) * (1.0 - results[6][0].asleep) / median_mlups(results[0]));
   }
   return 0;
 }

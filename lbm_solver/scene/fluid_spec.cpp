@@ -134,6 +134,10 @@ void read_lattice(const TableReader& t, const scene::RunSpec& run, const scene::
   if (f.max_mach <= 0.0 || f.max_mach > 0.5) t.fail("max_mach", "must be in (0, 0.5]");
   f.average_force = t.boolean("average_force", f.average_force);
   f.interior_fluid_correction = t.boolean("interior_fluid_correction", f.interior_fluid_correction);
+  const std::string interiors = one_of(t, "solid_interiors", kSolidInteriorsNames[0],
+                                       {kSolidInteriorsNames[0], kSolidInteriorsNames[1]});
+  f.solid_interiors =
+      interiors == kSolidInteriorsNames[0] ? SolidInteriors::kSkipStatic : SolidInteriors::kUpdate;
   f.channel_gamma = t.number("channel_gamma", 0.0);
   if (f.channel_gamma < 0.0 || f.channel_gamma > 1.0) t.fail("channel_gamma", "must be in [0, 1]");
   f.open_broken_channels = t.boolean("open_broken_channels", f.open_broken_channels);

@@ -10,6 +10,7 @@
 
 #include "boundary/registry.hpp"
 #include "collision/registry.hpp"
+#include "dormant.hpp"
 #include "psm_cell.hpp"
 #include "run/run_scene.hpp"
 #include "run/toml_reader.hpp"
@@ -52,6 +53,7 @@ struct FluidSpec {
   double max_mach = 0.3;
   bool average_force = true;               // publish the mean load of the last two steps
   bool interior_fluid_correction = false;  // add back the inertia of the fluid in the imprints
+  SolidInteriors solid_interiors = SolidInteriors::kSkipStatic;  // static interiors asleep?
   double channel_gamma = 0.0;           // solid fraction of intact bonds' flow channels (0: none)
   double channel_permeability = 0.0;    // m^2; when given, channel_gamma is derived from it
   bool open_broken_channels = true;     // fracture-dependent conductivity (seed fig. 7a)

@@ -7,6 +7,7 @@ add_executable(lbm_tests
   polyhedron_test.cpp
   flow_channel_test.cpp
   coverage_test.cpp
+  dormant_test.cpp
   fluid_scene_test.cpp
   open_channel_test.cpp
   pressure_load_test.cpp
