@@ -254,6 +254,7 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
     std::vector<LinkLoad> raw;
     LoopState s;
     auto& [previous, published, last_motion, opened_bonds, opened, warned_fast] = s;
+    bool warned_dense = false;  // once per process (not kept in checkpoints)
     const std::size_t n_particles = particles.ids().size();
     const std::int64_t first =
         options.resume.empty() ? 0 : load_state(options, *model, writer, probes, n_particles, s);
@@ -296,7 +297,17 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
       if (n == first) report_asleep(*model, fluid);
       if (n == 0 || due(n, fluid.output_every))
         writer.write(n, cmd.time, model->fields(output_window(fluid)));
-      if (due(n, fluid.probe_every)) probes.write(cmd.time, *model);
+      if (due(n, fluid.probe_every)) {
+        std::string where;
+        const double drho = probes.write(cmd.time, *model, &where);
+        if (drho > fluid.max_density_variation && !warned_dense) {
+          warned_dense = true;  // a velocity inlet can drive the pressure past what --check saw
+          std::cout << "fluid: warning: at t = " << cmd.time << " s the density at probe '" << where
+                    << "' differs from the initial by " << drho
+                    << " (fluid.lattice.max_density_variation = " << fluid.max_density_variation
+                    << "): the weakly compressible fluid is beyond its bound\n";
+        }
+      }
       if (!model->advance(n_particles, raw).healthy) {
         model->apply_boundaries();
         const std::string where = model->locate_blowup();

@@ -1,5 +1,7 @@
 #include "probes.hpp"
 
+#include <cmath>
+
 namespace porefrac::lbm {
 
 ProbeWriter::ProbeWriter(const std::string& dir, const std::vector<ProbeSpec>& probes,
@@ -21,14 +23,19 @@ ProbeWriter::ProbeWriter(const std::string& dir, const std::vector<ProbeSpec>& p
   h5_->write_strings("names", names);
 }
 
-void ProbeWriter::write(double time, const FluidModel& model) {
-  if (!h5_) return;
+double ProbeWriter::write(double time, const FluidModel& model, std::string* where) {
+  if (!h5_) return 0.0;
   std::vector<double> pressure, velocity;
+  double largest = 0.0;
   for (const auto& p : probes_) {
     const double x[3] = {units_.length(p.position[0]), units_.length(p.position[1]),
                          units_.length(p.position[2])};
     double rho, u[3];
     model.sample(x, rho, u);
+    if (std::abs(rho - 1.0) > largest) {
+      largest = std::abs(rho - 1.0);
+      if (where) *where = p.name;
+    }
     pressure.push_back(units_.to_si_pressure(probe_gauge_pressure(rho)));
     for (double c : u) velocity.push_back(units_.to_si_velocity(c));
   }
@@ -36,6 +43,7 @@ void ProbeWriter::write(double time, const FluidModel& model) {
   h5_->append("pressure", pressure.data());
   h5_->append("velocity", velocity.data());
   h5_->flush();
+  return largest;
 }
 
 }  // namespace porefrac::lbm

@@ -15,7 +15,9 @@ class ProbeWriter {
  public:
   ProbeWriter(const std::string& dir, const std::vector<ProbeSpec>& probes,
               const scene::LatticeUnits& units);
-  void write(double time, const FluidModel& model);
+  // Appends the probes' state at `time`; returns the largest |rho - 1| among them (lattice
+  // density less the initial one) and names its probe in `where`.
+  double write(double time, const FluidModel& model, std::string* where = nullptr);
   void save(io::StateWriter& out) const {
     if (h5_) h5_->save(out);
   }

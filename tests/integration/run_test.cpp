@@ -239,6 +239,28 @@ TEST(Run, FluidOnlySceneWithInjectionHoleProbesAndCroppedFields) {
   EXPECT_EQ(dims, (std::vector<hsize_t>{2, 8, 12}));  // z cropped to half, stride 2
   const auto gamma = read_doubles(out + "/fluid_000000.h5", "solid_fraction");
   EXPECT_DOUBLE_EQ(gamma[5], 0.3);  // x = 5 (cells 10, 11): inside the porous slab
+  EXPECT_EQ(slurp(out + "/fluid.log").find("density at probe"), std::string::npos);  // 2 Pa
+}
+
+// A velocity inlet into a closed box raises the density by about 1e-4 a step: past the scene's
+// bound of 0.05 after about 500 steps, which --check cannot see. The fluid warns once.
+TEST(Run, RateInletPastTheDensityBoundIsWarnedOnce) {
+  const std::string out = fresh_out_dir("rate_inlet");
+  const RunResult r = run_scene(root_path("tests/scenes/rate_inlet.toml"), out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string log = slurp(out + "/fluid.log");
+  const std::regex warning(
+      "fluid: warning: at t = ([0-9.]+) s the density at probe 'hole' differs from the initial "
+      "by ([0-9.]+) \\(fluid.lattice.max_density_variation = 0.05\\)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, warning)) << log;
+  const double t = std::stod(m[1]), drho = std::stod(m[2]);
+  EXPECT_GT(drho, 0.05);
+  EXPECT_LT(drho, 0.06);  // the first probe past the bound (every 10 steps)
+  EXPECT_GT(t, 0.08);     // ~1e-4 a step from 1
+  EXPECT_LT(t, 0.15);
+  const std::string rest = m.suffix();
+  EXPECT_EQ(rest.find("density at probe"), std::string::npos);  // once
 }
 
 TEST(Run, SettlingSpheropolyhedronIsImprintedAndDragged) {
