@@ -156,6 +156,15 @@ void read_static_solids(const TableReader& t, FluidSpec& f) {
       if (e.has("gamma")) e.fail("permeability", "give gamma or permeability, not both");
       s.gamma = gamma_for_permeability(e, "permeability", f);
     }
+    if (e.boolean("like_channels", false)) {  // the bonds' channels' material, wherever it is set
+      if (e.has("gamma") || e.has("permeability"))
+        e.fail("like_channels", "give one of gamma, permeability and like_channels");
+      if (f.channel_gamma <= 0.0)
+        e.fail("like_channels",
+               "the scene has no flow channels (fluid.lattice.channel_gamma or "
+               "channel_permeability)");
+      s.gamma = f.channel_gamma;
+    }
     e.reject_unknown();
     f.solids.push_back(s);
   }

@@ -228,3 +228,32 @@ TEST(FluidScene, PorousSolidPermeabilityGivesTheGammaOfThatPermeability) {
       error_of(edit("dx = 5.0e-4", box + "permeability = 1.0e-7\ngamma = 0.5")).find("not both"),
       std::string::npos);
 }
+
+// A porous region of the channels' material: the strips beside a bonded sample take the
+// channels' gamma however the scene sets it.
+TEST(FluidScene, PorousSolidLikeTheChannelsTakesTheirGamma) {
+  const std::string box =
+      "[[fluid.solids]]\nshape = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [0.008, 0.001, 0.012]\n";
+  const auto by_gamma =
+      load_fluid_scene(write_scene(edit("dx = 5.0e-4", "dx = 5.0e-4\nchannel_gamma = 0.6\n" + box +
+                                                           "like_channels = true")),
+                       "test");
+  ASSERT_EQ(by_gamma.fluid.solids.size(), 1u);
+  EXPECT_EQ(by_gamma.fluid.solids[0].gamma, 0.6);
+  const auto by_permeability = load_fluid_scene(
+      write_scene(edit("dx = 5.0e-4", "dx = 5.0e-4\nchannel_permeability = 1.0e-7\n" + box +
+                                          "like_channels = true")),
+      "test");
+  EXPECT_EQ(by_permeability.fluid.solids[0].gamma, by_permeability.fluid.channel_gamma);
+  EXPECT_NEAR(
+      lbm::psm_permeability(by_permeability.fluid.solids[0].gamma,
+                            lbm::SolidWeight{by_permeability.fluid.tau}, by_permeability.fluid.dx),
+      1.0e-7, 1e-20);
+  EXPECT_NE(error_of(edit("dx = 5.0e-4", "dx = 5.0e-4\n" + box + "like_channels = true"))
+                .find("'fluid.solids[0].like_channels': the scene has no flow channels"),
+            std::string::npos);
+  EXPECT_NE(error_of(edit("dx = 5.0e-4", "dx = 5.0e-4\nchannel_gamma = 0.6\n" + box +
+                                             "like_channels = true\ngamma = 0.5"))
+                .find("give one of gamma, permeability and like_channels"),
+            std::string::npos);
+}
