@@ -71,19 +71,14 @@ bool line_may_sleep(const Grid<T>& g, const Dormancy& d, const Coverage& cov, st
   return true;
 }
 
-// Sets a line's cells to sleep or wake; returns how many fell asleep.
+// Sets a line's cells to sleep or wake.
 template <class T>
-std::size_t set_line(Grid<T>& g, Coverage& cov, std::vector<LinkLoad>& loads, std::size_t line,
-                     bool sleep) {
-  std::size_t fell = 0;
+void set_line(Grid<T>& g, Coverage& cov, std::vector<LinkLoad>& loads, std::size_t line,
+              bool sleep) {
   for (std::size_t c = line; c < line + Grid<T>::kLead; ++c) {
-    if (sleep && !cov.asleep[c]) {
-      fall_asleep(g, cov, loads, c);
-      ++fell;
-    }
+    if (sleep && !cov.asleep[c]) fall_asleep(g, cov, loads, c);
     cov.asleep[c] = sleep;
   }
-  return fell;
 }
 
 }  // namespace

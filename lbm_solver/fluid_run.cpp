@@ -247,7 +247,6 @@ int run_fluid(const FluidScene& scene, const process::ProcessOptions& options) {
                 << psm_permeability(fluid.solids[i].gamma, fluid.solid_weight(), fluid.dx)
                 << " m^2)\n";
   std::cout << "fluid: " << model->boundary_links() << " boundary links\n";
-
   try {  // an output that cannot be written is reported to the coupler
     FieldWriter writer(options.out, output_window(fluid), fluid.dx);
     ProbeWriter probes(options.out, fluid.probes, units);
