@@ -51,6 +51,10 @@ class LinearSpring final : public ContactLaw {
     xi += (v_rel - vn * n) * dt;
     Vec3 ft = -kt * xi;
     const double cap = mu * std::abs(fn);
+    // Well inside the cone the square root is not needed: |ft|^2 below cap^2 (1 - 1e-12) puts
+    // the rounded |ft| below cap, so the test below would fail (the same bits, one square root
+    // fewer on the usual path of a sticking contact).
+    if (ft.squaredNorm() <= cap * cap * (1.0 - 1e-12)) return force + ft;
     if (const double f = ft.norm(); f > cap) {
       ft *= cap / f;
       xi = -ft / kt;
