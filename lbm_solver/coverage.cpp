@@ -240,15 +240,15 @@ void with_margin(const Grid<T>& g, const ParticleMotion& m, std::int32_t index,
 }
 
 // Column c's new area in each layer n of links (overlap height[n]), written where the gamma
-// changes, into the merged links too; changes gets the cells whose gamma changed class.
+// changes, into the merged links too; changes (if any) gets the cells whose gamma changed class.
 void set_column(std::size_t c, double area, const std::vector<double>& height, std::size_t nc,
                 std::vector<Link>& links, const std::vector<std::uint32_t>& position,
-                std::vector<Link>& merged, std::vector<std::size_t>& changes) {
+                std::vector<Link>& merged, std::vector<std::size_t>* changes) {
   for (std::size_t n = 0; n < height.size(); ++n) {
     const double gamma = area > 0.0 ? std::min(1.0, area * height[n]) : 0.0;
     Link& l = links[n * nc + c];
     if (gamma == l.gamma) continue;
-    if (gamma_class(gamma) != gamma_class(l.gamma)) changes.push_back(l.cell);
+    if (changes && gamma_class(gamma) != gamma_class(l.gamma)) changes->push_back(l.cell);
     l.gamma = gamma;
     merged[position[n * nc + c]].gamma = gamma;
   }
@@ -261,7 +261,7 @@ void set_column(std::size_t c, double area, const std::vector<double>& height, s
 template <class T>
 bool keep_columns(const Grid<T>& g, const UprightPrism& u, PrismLayout& layout,
                   std::vector<Link>& links, const std::vector<std::uint32_t>& position,
-                  std::vector<Link>& merged, std::vector<std::size_t>& changes) {
+                  std::vector<Link>& merged, std::vector<std::size_t>* changes) {
   thread_local std::vector<PrismColumn> exact;
   thread_local std::vector<int> layers;
   thread_local std::vector<double> area, height;
@@ -345,14 +345,17 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
   cov.by_columns.assign(p.size(), 0);
   cov.layout.resize(p.size());
   cov.gamma_class_changes.resize(p.size());
+  // Only cells inside static solids can sleep (dormant.hpp): without any, nothing is listed.
+  const bool list_changes = cov.static_cores;
 #pragma omp parallel for schedule(dynamic, 4) if (np > 8)
   for (long pi = 0; pi < np; ++pi) {
     cov.gamma_class_changes[pi].clear();
+    std::vector<std::size_t>* changes = list_changes ? &cov.gamma_class_changes[pi] : nullptr;
     // An upright prism whose base stays within its kept squares: only the squares' areas, once
     // for all layers (the grains of a pseudo-2D slab span all of them).
-    if (UprightPrism u; same_sources && !cov.layout[pi].layers.empty() && upright_prism(p[pi], u) &&
-                        keep_columns(g, u, cov.layout[pi], cov.scratch[pi], cov.position[pi],
-                                     cov.links, cov.gamma_class_changes[pi])) {
+    if (UprightPrism u;
+        same_sources && !cov.layout[pi].layers.empty() && upright_prism(p[pi], u) &&
+        keep_columns(g, u, cov.layout[pi], cov.scratch[pi], cov.position[pi], cov.links, changes)) {
       cov.kept_cells[pi] = cov.by_columns[pi] = 1;
       continue;
     }
@@ -382,7 +385,7 @@ void cover(const Grid<T>& g, const std::vector<Link>& static_links,
     for (std::size_t n = 0; n < now.size(); ++n) {  // a grain's inner cells stay at 1
       if (now[n].gamma == before[n].gamma) continue;
       cov.links[at[n]].gamma = now[n].gamma;
-      if (gamma_class(now[n].gamma) != gamma_class(before[n].gamma))
+      if (list_changes && gamma_class(now[n].gamma) != gamma_class(before[n].gamma))
         cov.gamma_class_changes[pi].push_back(now[n].cell);
     }
   }

@@ -58,7 +58,8 @@ struct Coverage {
   bool statics_changed = true;
   std::size_t static_count = 0;  // static links of the last merge
   // What the cells left out of the update (dormant.hpp) need: whether the last cover() merged,
-  // and else, per particle, the cells where one of its gammas changed between 0, 1 and neither.
+  // and else, per particle, the cells where one of its gammas changed between 0, 1 and neither
+  // (listed only while some static link has gamma 1: without one nothing sleeps).
   bool merged = true;
   bool static_cores = false;  // some static link has gamma 1 (of the last merge)
   std::vector<std::vector<std::size_t>> gamma_class_changes;
